@@ -1,0 +1,191 @@
+//! Control and status registers that a bare-metal machine-mode program uses (privileged spec v1.12,
+//! chapter 3; unprivileged spec chapters 10 and 13 for the counters and `fcsr`). A CSR number that is
+//! not listed here raises an illegal-instruction exception, as does a write to a read-only CSR.
+
+use crate::hart::{mstatus, Hart};
+
+pub const FFLAGS: u32 = 0x001;
+pub const FRM: u32 = 0x002;
+pub const FCSR: u32 = 0x003;
+pub const CYCLE: u32 = 0xc00;
+pub const INSTRET: u32 = 0xc02;
+pub const CYCLEH: u32 = 0xc80;
+pub const INSTRETH: u32 = 0xc82;
+pub const MSTATUS: u32 = 0x300;
+pub const MISA: u32 = 0x301;
+pub const MIE: u32 = 0x304;
+pub const MTVEC: u32 = 0x305;
+pub const MSTATUSH: u32 = 0x310;
+pub const MCOUNTINHIBIT: u32 = 0x320;
+pub const MSCRATCH: u32 = 0x340;
+pub const MEPC: u32 = 0x341;
+pub const MCAUSE: u32 = 0x342;
+pub const MTVAL: u32 = 0x343;
+pub const MIP: u32 = 0x344;
+pub const MCYCLE: u32 = 0xb00;
+pub const MINSTRET: u32 = 0xb02;
+pub const MCYCLEH: u32 = 0xb80;
+pub const MINSTRETH: u32 = 0xb82;
+pub const MVENDORID: u32 = 0xf11;
+pub const MARCHID: u32 = 0xf12;
+pub const MIMPID: u32 = 0xf13;
+pub const MHARTID: u32 = 0xf14;
+
+/// `misa`: MXL = 1 (32-bit), extensions A, C, F, I, M and X (non-standard extensions present).
+pub const MISA_VALUE: u32 =
+    (1 << 30) | (1 << 0) | (1 << 2) | (1 << 5) | (1 << 8) | (1 << 12) | (1 << 23);
+
+/// Writable bits of `mstatus` (MIE, MPIE, FS); MPP is fixed to machine mode, SD is derived.
+const MSTATUS_WRITABLE: u32 = mstatus::MIE | mstatus::MPIE | mstatus::FS;
+
+/// Names of the CSRs, as LLVM's assembler knows them.
+const NAMES: &[(u32, &str)] = &[
+    (FFLAGS, "fflags"),
+    (FRM, "frm"),
+    (FCSR, "fcsr"),
+    (CYCLE, "cycle"),
+    (INSTRET, "instret"),
+    (CYCLEH, "cycleh"),
+    (INSTRETH, "instreth"),
+    (MSTATUS, "mstatus"),
+    (MISA, "misa"),
+    (MIE, "mie"),
+    (MTVEC, "mtvec"),
+    (MSTATUSH, "mstatush"),
+    (MCOUNTINHIBIT, "mcountinhibit"),
+    (MSCRATCH, "mscratch"),
+    (MEPC, "mepc"),
+    (MCAUSE, "mcause"),
+    (MTVAL, "mtval"),
+    (MIP, "mip"),
+    (MCYCLE, "mcycle"),
+    (MINSTRET, "minstret"),
+    (MCYCLEH, "mcycleh"),
+    (MINSTRETH, "minstreth"),
+    (MVENDORID, "mvendorid"),
+    (MARCHID, "marchid"),
+    (MIMPID, "mimpid"),
+    (MHARTID, "mhartid"),
+];
+
+/// The name of a CSR, if it is one the emulator implements.
+pub fn name(n: u32) -> Option<&'static str> {
+    NAMES.iter().find(|(k, _)| *k == n).map(|(_, v)| *v)
+}
+
+/// `mhpmcounter3..31` (and their high halves) and `mhpmevent3..31`: implemented as read-only zero
+/// until the cluster timing model provides performance counters.
+fn is_hpm(n: u32) -> bool {
+    matches!(n, 0xb03..=0xb1f | 0xb83..=0xb9f | 0x323..=0x33f | 0xc03..=0xc1f | 0xc83..=0xc9f)
+}
+
+/// Is the CSR read-only (number bits 11:10 = 0b11, privileged spec section 2.1)?
+pub fn read_only(n: u32) -> bool {
+    n >> 10 == 3
+}
+
+/// Read a CSR; `None` if it does not exist.
+pub fn read(h: &Hart, n: u32) -> Option<u32> {
+    Some(match n {
+        FFLAGS => h.fflags as u32,
+        FRM => h.frm as u32,
+        FCSR => ((h.frm as u32) << 5) | h.fflags as u32,
+        CYCLE | MCYCLE => h.cycle as u32,
+        CYCLEH | MCYCLEH => (h.cycle >> 32) as u32,
+        INSTRET | MINSTRET => h.instret as u32,
+        INSTRETH | MINSTRETH => (h.instret >> 32) as u32,
+        MSTATUS => {
+            let sd = if h.mstatus & mstatus::FS == mstatus::FS_DIRTY {
+                mstatus::SD
+            } else {
+                0
+            };
+            h.mstatus | sd
+        }
+        MISA => MISA_VALUE,
+        MIE => h.mie,
+        MTVEC => h.mtvec,
+        MSTATUSH => 0,
+        MCOUNTINHIBIT => h.mcountinhibit,
+        MSCRATCH => h.mscratch,
+        MEPC => h.mepc,
+        MCAUSE => h.mcause,
+        MTVAL => h.mtval,
+        MIP => h.mip,
+        MVENDORID | MARCHID | MIMPID => 0,
+        MHARTID => h.hartid,
+        n if is_hpm(n) => 0,
+        _ => return None,
+    })
+}
+
+/// Write a CSR; `false` if it does not exist or is read-only (an illegal instruction).
+pub fn write(h: &mut Hart, n: u32, v: u32) -> bool {
+    if read_only(n) {
+        return false;
+    }
+    match n {
+        FFLAGS => {
+            h.fflags = (v & 0x1f) as u8;
+            h.mstatus |= mstatus::FS_DIRTY;
+        }
+        FRM => {
+            h.frm = (v & 7) as u8;
+            h.mstatus |= mstatus::FS_DIRTY;
+        }
+        FCSR => {
+            h.fflags = (v & 0x1f) as u8;
+            h.frm = ((v >> 5) & 7) as u8;
+            h.mstatus |= mstatus::FS_DIRTY;
+        }
+        MCYCLE => h.cycle = (h.cycle & !0xffff_ffff) | v as u64,
+        MCYCLEH => h.cycle = (h.cycle & 0xffff_ffff) | (v as u64) << 32,
+        MINSTRET => h.instret = (h.instret & !0xffff_ffff) | v as u64,
+        MINSTRETH => h.instret = (h.instret & 0xffff_ffff) | (v as u64) << 32,
+        MSTATUS => h.mstatus = (v & MSTATUS_WRITABLE) | mstatus::MPP,
+        MISA | MSTATUSH => {} // WARL: fixed
+        MIE => h.mie = v & 0xffff_0888,
+        MTVEC => h.mtvec = v & !2, // modes 0 (direct) and 1 (vectored)
+        MCOUNTINHIBIT => h.mcountinhibit = v & 0xffff_fffd,
+        MSCRATCH => h.mscratch = v,
+        MEPC => h.mepc = v & !1,
+        MCAUSE => h.mcause = v,
+        MTVAL => h.mtval = v,
+        MIP => h.mip = v & 0xffff_0888,
+        n if is_hpm(n) => {}
+        _ => return false,
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fcsr_aliases_fflags_and_frm() {
+        let mut h = Hart::new(0, 0);
+        assert!(write(&mut h, FCSR, 0xff));
+        assert_eq!(read(&h, FFLAGS), Some(0x1f));
+        assert_eq!(read(&h, FRM), Some(7));
+        assert!(write(&mut h, FRM, 2));
+        assert_eq!(read(&h, FCSR), Some(0x5f));
+    }
+
+    #[test]
+    fn unknown_and_read_only() {
+        let mut h = Hart::new(0, 0x25);
+        assert_eq!(read(&h, 0x7c0), None);
+        assert!(!write(&mut h, MHARTID, 1));
+        assert_eq!(read(&h, MHARTID), Some(0x25));
+        assert!(!write(&mut h, CYCLE, 1));
+    }
+
+    #[test]
+    fn mstatus_sd_follows_fs() {
+        let mut h = Hart::new(0, 0);
+        assert_eq!(read(&h, MSTATUS).unwrap() & mstatus::SD, 0);
+        h.set_f32(1, 0);
+        assert_ne!(read(&h, MSTATUS).unwrap() & mstatus::SD, 0);
+    }
+}

@@ -1,0 +1,178 @@
+//! One RISC-V hart (a core of the cluster): its integer and float register files, pc, the
+//! machine-mode CSR state that bare-metal programs use, and trap entry/return as the privileged
+//! specification (v1.12, machine mode only) defines them.
+//!
+//! Float registers are 32 bits wide (FLEN = 32: F and Zfh, no D). Half-precision values are
+//! NaN-boxed: the upper 16 bits of a register holding a half are all ones, and a half operand that is
+//! not properly boxed reads as the canonical half NaN (unprivileged spec, section 13.2).
+
+use crate::isa::Exception;
+
+/// `mstatus` bit positions (privileged spec, section 3.1.6).
+pub mod mstatus {
+    pub const MIE: u32 = 1 << 3;
+    pub const MPIE: u32 = 1 << 7;
+    pub const MPP: u32 = 3 << 11;
+    pub const FS: u32 = 3 << 13;
+    pub const FS_INITIAL: u32 = 1 << 13;
+    pub const FS_DIRTY: u32 = 3 << 13;
+    pub const SD: u32 = 1 << 31;
+}
+
+/// Floating-point exception flags in `fflags` (unprivileged spec, table 13.2).
+pub mod fflags {
+    pub const NX: u8 = 1;
+    pub const UF: u8 = 2;
+    pub const OF: u8 = 4;
+    pub const DZ: u8 = 8;
+    pub const NV: u8 = 16;
+}
+
+/// Architectural state of one hart.
+#[derive(Clone, Debug)]
+pub struct Hart {
+    /// Integer registers; `x[0]` always reads 0 (writes go through [`Hart::set_x`]).
+    pub x: [u32; 32],
+    /// Float registers (raw bits; halves NaN-boxed).
+    pub f: [u32; 32],
+    pub pc: u32,
+    /// `mhartid`: cluster id in bits 10:5, core id in bits 4:0 (PULP layout).
+    pub hartid: u32,
+    /// Accrued exception flags (`fflags`, 5 bits).
+    pub fflags: u8,
+    /// Dynamic rounding mode (`frm`, 3 bits).
+    pub frm: u8,
+    pub mstatus: u32,
+    pub mie: u32,
+    pub mip: u32,
+    pub mtvec: u32,
+    pub mscratch: u32,
+    pub mepc: u32,
+    pub mcause: u32,
+    pub mtval: u32,
+    pub mcountinhibit: u32,
+    /// Cycle counter (`mcycle`/`mcycleh`).
+    pub cycle: u64,
+    /// Retired-instruction counter (`minstret`/`minstreth`).
+    pub instret: u64,
+}
+
+impl Hart {
+    /// A hart out of reset at `pc` with the given `mhartid`.
+    ///
+    /// `mstatus.FS` resets to Initial so that float instructions work without start-up code
+    /// (CV32E40P-class cores with an FPU do not gate the FPU on FS); `mtvec` resets to 0, which the
+    /// emulator treats as "no trap handler installed".
+    pub fn new(pc: u32, hartid: u32) -> Hart {
+        Hart {
+            x: [0; 32],
+            f: [0; 32],
+            pc,
+            hartid,
+            fflags: 0,
+            frm: 0,
+            mstatus: mstatus::MPP | mstatus::FS_INITIAL,
+            mie: 0,
+            mip: 0,
+            mtvec: 0,
+            mscratch: 0,
+            mepc: 0,
+            mcause: 0,
+            mtval: 0,
+            mcountinhibit: 0,
+            cycle: 0,
+            instret: 0,
+        }
+    }
+
+    /// Core id within the cluster (`mhartid[4:0]`).
+    pub fn core_id(&self) -> u32 {
+        self.hartid & 0x1f
+    }
+
+    #[inline(always)]
+    pub fn x(&self, r: u8) -> u32 {
+        self.x[r as usize & 31]
+    }
+
+    #[inline(always)]
+    pub fn set_x(&mut self, r: u8, v: u32) {
+        if r != 0 {
+            self.x[r as usize & 31] = v;
+        }
+    }
+
+    /// Single-precision operand bits.
+    #[inline(always)]
+    pub fn f32(&self, r: u8) -> u32 {
+        self.f[r as usize & 31]
+    }
+
+    /// Write a single-precision result and mark the float state dirty.
+    #[inline(always)]
+    pub fn set_f32(&mut self, r: u8, v: u32) {
+        self.f[r as usize & 31] = v;
+        self.mstatus |= mstatus::FS_DIRTY;
+    }
+
+    /// Half-precision operand bits: the canonical NaN unless properly NaN-boxed.
+    #[inline(always)]
+    pub fn f16(&self, r: u8) -> u16 {
+        let v = self.f[r as usize & 31];
+        if v >> 16 == 0xffff {
+            v as u16
+        } else {
+            0x7e00
+        }
+    }
+
+    /// Write a half-precision result, NaN-boxed.
+    #[inline(always)]
+    pub fn set_f16(&mut self, r: u8, v: u16) {
+        self.set_f32(r, 0xffff_0000 | v as u32);
+    }
+
+    /// Accrue floating-point exception flags.
+    #[inline(always)]
+    pub fn raise_fflags(&mut self, flags: u8) {
+        if flags != 0 {
+            self.fflags |= flags;
+            self.mstatus |= mstatus::FS_DIRTY;
+        }
+    }
+
+    /// The rounding mode an instruction uses: its static `rm` field, or `frm` when dynamic (7).
+    /// Returns `None` for the reserved modes 5 and 6 (and an invalid `frm`), which are illegal.
+    #[inline(always)]
+    pub fn rounding_mode(&self, rm: u8) -> Option<u8> {
+        let m = if rm == 7 { self.frm } else { rm };
+        (m <= 4).then_some(m)
+    }
+
+    /// Enter the machine-mode trap handler for a synchronous exception: save pc in `mepc`, the
+    /// cause and value, stack the interrupt enable, and jump to `mtvec` (direct mode for
+    /// exceptions whatever the vectoring mode).
+    pub fn take_trap(&mut self, e: Exception) {
+        self.mepc = self.pc;
+        self.mcause = e.cause;
+        self.mtval = e.tval;
+        let mie = self.mstatus & mstatus::MIE != 0;
+        self.mstatus &= !(mstatus::MIE | mstatus::MPIE);
+        if mie {
+            self.mstatus |= mstatus::MPIE;
+        }
+        self.mstatus |= mstatus::MPP;
+        self.pc = self.mtvec & !3;
+    }
+
+    /// `mret`: restore the interrupt enable and return to `mepc`.
+    pub fn mret(&mut self) -> u32 {
+        let mpie = self.mstatus & mstatus::MPIE != 0;
+        self.mstatus &= !mstatus::MIE;
+        if mpie {
+            self.mstatus |= mstatus::MIE;
+        }
+        self.mstatus |= mstatus::MPIE | mstatus::MPP;
+        self.mepc
+    }
+}

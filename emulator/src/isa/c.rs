@@ -1,0 +1,5 @@
+//! c (not yet implemented).
+
+use super::Encoding;
+
+pub static ENCODINGS: &[Encoding] = &[];

@@ -1,0 +1,5 @@
+//! f (not yet implemented).
+
+use super::Encoding;
+
+pub static ENCODINGS: &[Encoding] = &[];

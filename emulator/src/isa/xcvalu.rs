@@ -1,0 +1,5 @@
+//! xcvalu (not yet implemented).
+
+use super::Encoding;
+
+pub static ENCODINGS: &[Encoding] = &[];

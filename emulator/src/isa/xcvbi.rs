@@ -1,0 +1,5 @@
+//! xcvbi (not yet implemented).
+
+use super::Encoding;
+
+pub static ENCODINGS: &[Encoding] = &[];

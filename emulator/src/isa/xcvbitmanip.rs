@@ -1,0 +1,5 @@
+//! xcvbitmanip (not yet implemented).
+
+use super::Encoding;
+
+pub static ENCODINGS: &[Encoding] = &[];

@@ -1,0 +1,5 @@
+//! xcvelw (not yet implemented).
+
+use super::Encoding;
+
+pub static ENCODINGS: &[Encoding] = &[];

@@ -1,0 +1,5 @@
+//! xcvmac (not yet implemented).
+
+use super::Encoding;
+
+pub static ENCODINGS: &[Encoding] = &[];

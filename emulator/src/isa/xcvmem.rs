@@ -1,0 +1,5 @@
+//! xcvmem (not yet implemented).
+
+use super::Encoding;
+
+pub static ENCODINGS: &[Encoding] = &[];

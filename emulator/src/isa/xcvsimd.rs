@@ -1,0 +1,5 @@
+//! xcvsimd (not yet implemented).
+
+use super::Encoding;
+
+pub static ENCODINGS: &[Encoding] = &[];

@@ -1,0 +1,5 @@
+//! zfh (not yet implemented).
+
+use super::Encoding;
+
+pub static ENCODINGS: &[Encoding] = &[];

@@ -1,0 +1,415 @@
+//! The address map: a sorted list of regions (RAM or device) that the cores' loads, stores and
+//! fetches go through. It follows the PULP/GAP9 cluster map (`cost_models::memory_map`):
+//!
+//! | region | base | size |
+//! |---|---|---|
+//! | L1 TCDM | 0x10000000 | 128 KiB |
+//! | cluster peripherals | 0x10200000 | 64 KiB (device) |
+//! | L2 | 0x1C000000 | 64 KiB private + 1.5 MiB shared |
+//! | test RAM | 0x80000000 | 16 MiB by default (RISC-V ISA test programs link here; not on GAP9) |
+//!
+//! Misaligned accesses are performed byte by byte (CV32E40P-class cores split them into two bus
+//! accesses in hardware rather than trapping); an access that touches an unmapped byte faults.
+//!
+//! Exits: a store to the ELF's HTIF `tohost` word, or to the cluster control block's
+//! end-of-computation register, asks the run to stop (see [`Stop`]). Bytes stored to the console
+//! register are collected as the program's output.
+//!
+//! The bus also tracks which 4 KiB pages hold predecoded code, so that a store into cached code
+//! invalidates it (the run loop reads [`Bus::take_dirty_code`]).
+
+use cost_models::memory_map as map;
+
+/// Offset of the end-of-computation register in the cluster control block (pulp-cluster-map.md):
+/// a store of `v` ends the run with exit code `v`.
+pub const EOC: u32 = map::PERIPH_BASE + map::CLUSTER_CTRL;
+/// Console register (emulator-specific, in an unused slot of the cluster control block): a byte
+/// store appends that byte to the program's output.
+pub const CONSOLE: u32 = map::PERIPH_BASE + map::CLUSTER_CTRL + 0xf0;
+/// Cluster control registers modelled as plain storage: 0x00..0x80 (fetch enable, config, clock
+/// gate, boot addresses).
+const CTRL_WORDS: usize = 32;
+
+/// Why the program asked the run to stop.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stop {
+    /// A word written to `tohost`: 1 = pass, `(n << 1) | 1` = test `n` failed.
+    Tohost(u32),
+    /// A value written to the end-of-computation register: 0 = success.
+    Eoc(u32),
+}
+
+/// What a region is.
+#[derive(Debug)]
+pub enum Kind {
+    Ram(Vec<u8>),
+    /// The cluster peripheral window.
+    Peripherals,
+}
+
+/// One region of the address map.
+#[derive(Debug)]
+pub struct Region {
+    pub name: &'static str,
+    pub base: u32,
+    pub size: u32,
+    pub kind: Kind,
+}
+
+impl Region {
+    #[inline(always)]
+    fn offset(&self, addr: u32) -> Option<usize> {
+        let off = addr.wrapping_sub(self.base);
+        (off < self.size).then_some(off as usize)
+    }
+}
+
+/// A failed access: the address that is not mapped (or not accessible that way).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Fault {
+    pub addr: u32,
+}
+
+const PAGE_SHIFT: u32 = 12;
+
+/// The shared bus of the cluster.
+#[derive(Debug)]
+pub struct Bus {
+    regions: Vec<Region>,
+    /// Address of the HTIF `tohost` word, when the program has one.
+    pub tohost: Option<u32>,
+    /// Set when the program asks to stop.
+    pub stop: Option<Stop>,
+    /// Bytes the program wrote to the console register.
+    pub console: Vec<u8>,
+    ctrl: [u32; CTRL_WORDS],
+    /// One bit per 4 KiB page of the address space: the page holds predecoded code.
+    code_pages: Vec<u64>,
+    dirty_code: Vec<u32>,
+    /// LR/SC reservations: (hart id, word address). A store to a reserved word clears them.
+    reservations: Vec<(u32, u32)>,
+}
+
+impl Bus {
+    /// The GAP9 cluster map, plus the test RAM at 0x80000000 of `test_ram` bytes (0 leaves it out).
+    pub fn gap9(test_ram: u32) -> Bus {
+        let mut regions = vec![
+            Region {
+                name: "L1",
+                base: map::L1_BASE,
+                size: map::L1_SIZE,
+                kind: Kind::Ram(vec![0; map::L1_SIZE as usize]),
+            },
+            Region {
+                name: "peripherals",
+                base: map::PERIPH_BASE,
+                size: map::PERIPH_SIZE,
+                kind: Kind::Peripherals,
+            },
+            Region {
+                name: "L2",
+                base: map::L2_BASE,
+                size: map::L2_SIZE,
+                kind: Kind::Ram(vec![0; map::L2_SIZE as usize]),
+            },
+        ];
+        if test_ram > 0 {
+            regions.push(Region {
+                name: "test RAM",
+                base: map::TEST_RAM_BASE,
+                size: test_ram,
+                kind: Kind::Ram(vec![0; test_ram as usize]),
+            });
+        }
+        regions.sort_by_key(|r| r.base);
+        Bus {
+            regions,
+            tohost: None,
+            stop: None,
+            console: Vec::new(),
+            ctrl: [0; CTRL_WORDS],
+            code_pages: vec![0; 1 << (32 - PAGE_SHIFT - 6)],
+            dirty_code: Vec::new(),
+            reservations: Vec::new(),
+        }
+    }
+
+    /// The regions, sorted by base address.
+    pub fn regions(&self) -> &[Region] {
+        &self.regions
+    }
+
+    /// The region holding `addr`.
+    #[inline(always)]
+    pub fn region_index(&self, addr: u32) -> Option<usize> {
+        self.regions.iter().position(|r| r.offset(addr).is_some())
+    }
+
+    /// Is `[addr, addr + len)` inside one RAM region?
+    pub fn is_ram(&self, addr: u32, len: u32) -> bool {
+        self.regions.iter().any(|r| {
+            matches!(r.kind, Kind::Ram(_))
+                && addr >= r.base
+                && (addr as u64 + len as u64) <= r.base as u64 + r.size as u64
+        })
+    }
+
+    /// Load `size` (1, 2 or 4) bytes, little-endian, zero-extended.
+    #[inline]
+    pub fn load(&mut self, addr: u32, size: u32) -> Result<u32, Fault> {
+        if addr & (size - 1) == 0 {
+            let mut periph = false;
+            for r in &self.regions {
+                if let Some(off) = r.offset(addr) {
+                    match &r.kind {
+                        Kind::Ram(m) => return Ok(read_le(m, off, size)),
+                        Kind::Peripherals => periph = true,
+                    }
+                    break;
+                }
+            }
+            return if periph {
+                self.periph_load(addr, size)
+            } else {
+                Err(Fault { addr })
+            };
+        }
+        let mut v = 0;
+        for k in 0..size {
+            let a = addr.wrapping_add(k);
+            v |= self.load(a, 1).map_err(|_| Fault { addr: a })? << (8 * k);
+        }
+        Ok(v)
+    }
+
+    /// Store the low `size` (1, 2 or 4) bytes of `val`, little-endian.
+    #[inline]
+    pub fn store(&mut self, addr: u32, size: u32, val: u32) -> Result<(), Fault> {
+        if addr & (size - 1) != 0 {
+            // Check every byte first so a faulting misaligned store changes nothing.
+            for k in 0..size {
+                let a = addr.wrapping_add(k);
+                if self.region_index(a).is_none() {
+                    return Err(Fault { addr: a });
+                }
+            }
+            for k in 0..size {
+                self.store(addr.wrapping_add(k), 1, val >> (8 * k))?;
+            }
+            return Ok(());
+        }
+        self.note_code_write(addr);
+        if !self.reservations.is_empty() {
+            self.reservations.retain(|&(_, a)| a != addr & !3);
+        }
+        if Some(addr & !3) == self.tohost && val != 0 && addr & 3 == 0 {
+            self.stop = Some(Stop::Tohost(val));
+        }
+        let mut periph = false;
+        for r in &mut self.regions {
+            if let Some(off) = r.offset(addr) {
+                match &mut r.kind {
+                    Kind::Ram(m) => {
+                        write_le(m, off, size, val);
+                        return Ok(());
+                    }
+                    Kind::Peripherals => periph = true,
+                }
+                break;
+            }
+        }
+        if periph {
+            self.periph_store(addr, size, val)
+        } else {
+            Err(Fault { addr })
+        }
+    }
+
+    /// Fetch the instruction at `addr`: 16 bits, or 32 when its low bits say so.
+    pub fn fetch(&self, addr: u32) -> Result<u32, Fault> {
+        let lo = self.read_ram(addr, 2)?;
+        if lo & 3 != 3 {
+            return Ok(lo);
+        }
+        let hi = self.read_ram(addr.wrapping_add(2), 2)?;
+        Ok(lo | hi << 16)
+    }
+
+    /// Read RAM without side effects (for fetch and inspection); devices fault.
+    fn read_ram(&self, addr: u32, size: u32) -> Result<u32, Fault> {
+        let mut v = 0;
+        for k in 0..size {
+            let a = addr.wrapping_add(k);
+            let byte = self
+                .regions
+                .iter()
+                .find_map(|r| match (&r.kind, r.offset(a)) {
+                    (Kind::Ram(m), Some(off)) => Some(m[off]),
+                    _ => None,
+                })
+                .ok_or(Fault { addr: a })?;
+            v |= (byte as u32) << (8 * k);
+        }
+        Ok(v)
+    }
+
+    /// Copy bytes into RAM (program loading). Fails if any byte is outside RAM.
+    pub fn write_bytes(&mut self, addr: u32, bytes: &[u8]) -> Result<(), Fault> {
+        if !self.is_ram(addr, bytes.len() as u32) {
+            return Err(Fault { addr });
+        }
+        for r in &mut self.regions {
+            if let Some(off) = r.offset(addr) {
+                if let Kind::Ram(m) = &mut r.kind {
+                    m[off..off + bytes.len()].copy_from_slice(bytes);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Copy bytes out of RAM.
+    pub fn read_bytes(&self, addr: u32, len: u32) -> Result<Vec<u8>, Fault> {
+        (0..len)
+            .map(|k| self.read_ram(addr.wrapping_add(k), 1).map(|b| b as u8))
+            .collect()
+    }
+
+    /// Read a word of RAM without side effects.
+    pub fn peek32(&self, addr: u32) -> Result<u32, Fault> {
+        self.read_ram(addr, 4)
+    }
+
+    /// `lr.w`: reserve the word at `addr` for `hart` (replacing its previous reservation).
+    pub fn reserve(&mut self, hart: u32, addr: u32) {
+        self.reservations.retain(|&(h, _)| h != hart);
+        self.reservations.push((hart, addr));
+    }
+
+    /// `sc.w`: take `hart`'s reservation; true if it was for `addr`.
+    pub fn take_reservation(&mut self, hart: u32, addr: u32) -> bool {
+        let held = self.reservations.contains(&(hart, addr));
+        self.reservations.retain(|&(h, _)| h != hart);
+        held
+    }
+
+    /// Mark the page holding `addr` as holding predecoded code.
+    pub fn mark_code(&mut self, addr: u32) {
+        let p = (addr >> PAGE_SHIFT) as usize;
+        self.code_pages[p >> 6] |= 1 << (p & 63);
+    }
+
+    #[inline(always)]
+    fn note_code_write(&mut self, addr: u32) {
+        let p = (addr >> PAGE_SHIFT) as usize;
+        let bit = 1u64 << (p & 63);
+        if self.code_pages[p >> 6] & bit != 0 {
+            self.code_pages[p >> 6] &= !bit;
+            self.dirty_code.push(p as u32 * (1 << PAGE_SHIFT));
+        }
+    }
+
+    /// Take the base addresses of code pages written since the last call.
+    #[inline(always)]
+    pub fn take_dirty_code(&mut self) -> Option<Vec<u32>> {
+        if self.dirty_code.is_empty() {
+            None
+        } else {
+            Some(std::mem::take(&mut self.dirty_code))
+        }
+    }
+
+    fn periph_load(&mut self, addr: u32, size: u32) -> Result<u32, Fault> {
+        let off = addr - map::PERIPH_BASE;
+        match off {
+            0..0x80 if size == 4 => Ok(self.ctrl[(off / 4) as usize]),
+            _ => Err(Fault { addr }),
+        }
+    }
+
+    fn periph_store(&mut self, addr: u32, size: u32, val: u32) -> Result<(), Fault> {
+        if addr == EOC && size == 4 {
+            self.stop = Some(Stop::Eoc(val));
+            return Ok(());
+        }
+        if addr == CONSOLE {
+            self.console.push(val as u8);
+            return Ok(());
+        }
+        let off = addr - map::PERIPH_BASE;
+        match off {
+            0..0x80 if size == 4 => {
+                self.ctrl[(off / 4) as usize] = val;
+                Ok(())
+            }
+            _ => Err(Fault { addr }),
+        }
+    }
+}
+
+#[inline(always)]
+fn read_le(m: &[u8], off: usize, size: u32) -> u32 {
+    match size {
+        1 => m[off] as u32,
+        2 => u16::from_le_bytes([m[off], m[off + 1]]) as u32,
+        _ => u32::from_le_bytes([m[off], m[off + 1], m[off + 2], m[off + 3]]),
+    }
+}
+
+#[inline(always)]
+fn write_le(m: &mut [u8], off: usize, size: u32, v: u32) {
+    match size {
+        1 => m[off] = v as u8,
+        2 => m[off..off + 2].copy_from_slice(&(v as u16).to_le_bytes()),
+        _ => m[off..off + 4].copy_from_slice(&v.to_le_bytes()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn aligned_and_misaligned() {
+        let mut b = Bus::gap9(0);
+        b.store(map::L1_BASE + 4, 4, 0x1122_3344).unwrap();
+        assert_eq!(b.load(map::L1_BASE + 4, 4), Ok(0x1122_3344));
+        assert_eq!(b.load(map::L1_BASE + 5, 2), Ok(0x2233));
+        b.store(map::L1_BASE + 7, 4, 0xaabb_ccdd).unwrap();
+        assert_eq!(b.load(map::L1_BASE + 7, 4), Ok(0xaabb_ccdd));
+        assert_eq!(b.load(map::L1_BASE + 4, 4), Ok(0xdd22_3344));
+    }
+
+    #[test]
+    fn unmapped_faults_and_edges() {
+        let mut b = Bus::gap9(0);
+        assert_eq!(b.load(0x2000_0000, 4), Err(Fault { addr: 0x2000_0000 }));
+        let last = map::L1_BASE + map::L1_SIZE - 2;
+        assert_eq!(b.load(last, 4), Err(Fault { addr: last + 2 }));
+        assert_eq!(b.store(last, 4, 0), Err(Fault { addr: last + 2 }));
+        assert_eq!(b.load(last, 2), Ok(0));
+    }
+
+    #[test]
+    fn exits() {
+        let mut b = Bus::gap9(4096);
+        b.tohost = Some(map::TEST_RAM_BASE + 0x100);
+        b.store(map::TEST_RAM_BASE + 0x100, 4, 3).unwrap();
+        assert_eq!(b.stop, Some(Stop::Tohost(3)));
+        b.store(EOC, 4, 0).unwrap();
+        assert_eq!(b.stop, Some(Stop::Eoc(0)));
+        b.store(CONSOLE, 1, b'h' as u32).unwrap();
+        assert_eq!(b.console, b"h");
+    }
+
+    #[test]
+    fn code_write_invalidates() {
+        let mut b = Bus::gap9(0);
+        b.mark_code(map::L1_BASE + 0x10);
+        assert!(b.take_dirty_code().is_none());
+        b.store(map::L1_BASE + 0x20, 4, 0).unwrap();
+        assert_eq!(b.take_dirty_code(), Some(vec![map::L1_BASE]));
+        b.store(map::L1_BASE + 0x20, 4, 0).unwrap();
+        assert!(b.take_dirty_code().is_none());
+    }
+}
