@@ -1,1 +1,33 @@
-fn main() {}
+//! `mclsim`: the command-line tool. Each subcommand lives in its own module under `commands/`.
+//! Errors print one line (`error: ...`) and exit with status 2.
+
+use clap::{Parser, Subcommand};
+
+mod commands;
+
+#[derive(Parser)]
+#[command(name = "mclsim", version, about = "GAP9 cluster emulator and MCL workbench for nano-drones")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a bare-metal RV32IMAFC(+Zfh, CORE-V) ELF program on the emulated cluster.
+    Run(commands::run::Args),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Run(a) => commands::run::main(a),
+    };
+    match result {
+        Ok(code) => std::process::exit(code),
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::exit(2);
+        }
+    }
+}

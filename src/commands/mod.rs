@@ -1,0 +1,3 @@
+//! One module per subcommand of the `mclsim` tool.
+
+pub mod run;

@@ -1,0 +1,111 @@
+//! Self-checking test programs in the style of the RISC-V ISA tests (tests/programs/*.s, written
+//! for this project), assembled with LLVM at test time and run through `mclsim run`: each must end
+//! with `tohost` = 1 (PASS, exit status 0). The base-ISA programs run twice, assembled with and
+//! without the C extension, so the compressed forms are exercised too.
+
+mod common;
+use common::{assemble, assemble_file, mclsim, text};
+
+const BASE_ATTRS: &str = "+m,+a,+f,+zfh,+zicsr,+zifencei";
+
+fn run_passes(elf: &std::path::Path) {
+    let out = mclsim(&["run", elf.to_str().unwrap()]);
+    let t = text(&out);
+    assert!(out.status.success(), "{}: {t}", elf.display());
+    assert!(t.contains("PASS"), "{t}");
+}
+
+fn check(name: &str) {
+    run_passes(&assemble_file(name));
+}
+
+fn check_without_c(name: &str) {
+    let src = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/programs/{name}.s")),
+    )
+    .unwrap();
+    run_passes(&assemble(&format!("{name}_noc"), &src, BASE_ATTRS));
+}
+
+#[test]
+fn rv32i() {
+    check_without_c("rv32i");
+    check("rv32i");
+}
+
+#[test]
+fn m() {
+    check_without_c("m");
+    check("m");
+}
+
+#[test]
+fn a() {
+    check_without_c("a");
+    check("a");
+}
+
+#[test]
+fn zicsr_and_traps() {
+    check_without_c("zicsr");
+    check("zicsr");
+}
+
+/// A failing check reports its test number in the message and the exit status.
+#[test]
+fn failure_reports_test_number() {
+    let elf = assemble(
+        "fails",
+        "RVTEST_CODE_BEGIN\n li a0, 1\n CHECK 7, a0, 2\n RVTEST_PASS\nRVTEST_CODE_END\nRVTEST_DATA_BEGIN\n",
+        BASE_ATTRS,
+    );
+    let out = mclsim(&["run", elf.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(7), "{}", text(&out));
+    assert!(text(&out).contains("FAIL test 7"), "{}", text(&out));
+}
+
+/// A trap with no handler stops the run with pc, cause, tval and the disassembled instruction.
+#[test]
+fn unhandled_trap_is_reported() {
+    let elf = assemble(
+        "traps",
+        "RVTEST_CODE_BEGIN\n li a0, 0x20000000\n lw a1, 8(a0)\n RVTEST_PASS\nRVTEST_CODE_END\nRVTEST_DATA_BEGIN\n",
+        BASE_ATTRS,
+    );
+    let out = mclsim(&["run", elf.to_str().unwrap()]);
+    let t = text(&out);
+    assert_eq!(out.status.code(), Some(1), "{t}");
+    assert!(t.contains("load access fault (mcause 5)"), "{t}");
+    assert!(t.contains("mtval 0x20000008"), "{t}");
+    assert!(t.contains("lw a1, 8(a0)"), "{t}");
+    assert!(t.contains("pc 0x8000000"), "{t}");
+}
+
+/// A runaway program stops at --max-cycles with a clear message.
+#[test]
+fn runaway_program_hits_cycle_limit() {
+    let elf = assemble("spin", "RVTEST_CODE_BEGIN\n1: j 1b\nRVTEST_CODE_END\nRVTEST_DATA_BEGIN\n", BASE_ATTRS);
+    let out = mclsim(&["run", elf.to_str().unwrap(), "--max-cycles", "10000"]);
+    let t = text(&out);
+    assert_eq!(out.status.code(), Some(1), "{t}");
+    assert!(t.contains("cycle limit of 10000 reached"), "{t}");
+}
+
+/// --trace prints one line per instruction with the registers written.
+#[test]
+fn trace_lines() {
+    let elf = assemble(
+        "trace",
+        "RVTEST_CODE_BEGIN\n li a0, 42\n RVTEST_PASS\nRVTEST_CODE_END\nRVTEST_DATA_BEGIN\n",
+        BASE_ATTRS,
+    );
+    let out = mclsim(&["run", elf.to_str().unwrap(), "--trace"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    let lines: Vec<&str> = err.lines().collect();
+    assert!(lines[0].starts_with("core 0: 0x80000000 (0x00000193) addi gp, zero, 0"), "{err}");
+    assert!(lines[1].contains("addi a0, zero, 42 x10 0x0000002a"), "{err}");
+    let json = mclsim(&["run", elf.to_str().unwrap(), "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert_eq!(v["status"], "pass");
+    assert_eq!(v["instructions"].as_u64().unwrap() as usize, lines.len());
+}
