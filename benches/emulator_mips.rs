@@ -1,1 +1,40 @@
-fn main() {}
+//! Emulator speed: emulated instructions per second on one host thread, functional model, on a
+//! compute-heavy program (benches/programs/mips.s: integer, multiply, loads/stores, float, branches).
+//! Criterion reports the throughput in "elements" = emulated instructions.
+//!
+//! Run: `cargo bench --bench emulator_mips`
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use emulator::{Config, Machine, Program};
+
+fn mips(c: &mut Criterion) {
+    let src = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs/mips.s"),
+    )
+    .unwrap();
+    let elf = common::assemble("bench_mips", &src, common::ALL_ATTRS);
+    let program = Program::parse(&std::fs::read(elf).unwrap()).unwrap();
+    let config = Config::default();
+    let mut m = Machine::new(&program, &config).unwrap();
+    let outcome = m.run(None);
+    assert!(outcome.exit.success(), "{}", outcome.exit);
+    let instructions = outcome.instructions();
+
+    let mut g = c.benchmark_group("emulator");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(instructions));
+    g.bench_function("functional_1core_mips_program", |b| {
+        b.iter(|| {
+            let mut m = Machine::new(&program, &config).unwrap();
+            let o = m.run(None);
+            assert_eq!(o.instructions(), instructions);
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, mips);
+criterion_main!(benches);

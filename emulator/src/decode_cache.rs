@@ -1,6 +1,7 @@
 //! The predecoded-instruction cache: each instruction is decoded the first time its address is
-//! executed and kept, per 4 KiB page, as an [`Inst`] ready to execute. A store into a page that holds
-//! cached code drops the page (the bus reports it), so self-modifying code stays correct.
+//! executed and kept, per 4 KiB page, as an [`Inst`] ready to execute. A store over a cached
+//! instruction drops it (the bus reports stores into code pages), so self-modifying code stays
+//! correct.
 
 use crate::isa::{self, cause, Exception, Inst};
 use crate::memory::Bus;
@@ -31,18 +32,21 @@ impl DecodeCache {
     /// The decoded instruction at `pc`: a fetch access fault if `pc` is not in RAM, an illegal
     /// instruction (with the word in `mtval`) if it does not decode.
     #[inline(always)]
-    pub fn get(&mut self, pc: u32, bus: &mut Bus) -> Result<Inst, Exception> {
-        if let Some(p) = &self.pages[(pc >> PAGE_SHIFT) as usize] {
-            let inst = p[((pc >> 1) as usize) & (SLOTS - 1)];
-            if inst.len != 0 {
-                return Ok(inst);
-            }
+    pub fn get(&mut self, pc: u32, bus: &mut Bus) -> Result<&Inst, Exception> {
+        let page = (pc >> PAGE_SHIFT) as usize;
+        let slot = ((pc >> 1) as usize) & (SLOTS - 1);
+        let cached = matches!(&self.pages[page], Some(p) if p[slot].len != 0);
+        if !cached {
+            self.fill(pc, bus)?;
         }
-        self.fill(pc, bus)
+        match &self.pages[page] {
+            Some(p) => Ok(&p[slot]),
+            None => unreachable!("fill created the page"),
+        }
     }
 
     #[cold]
-    fn fill(&mut self, pc: u32, bus: &mut Bus) -> Result<Inst, Exception> {
+    fn fill(&mut self, pc: u32, bus: &mut Bus) -> Result<(), Exception> {
         let word = bus.fetch(pc).map_err(|f| Exception {
             cause: cause::FETCH_ACCESS,
             tval: f.addr,
@@ -56,16 +60,17 @@ impl DecodeCache {
         let page = self.pages[(pc >> PAGE_SHIFT) as usize]
             .get_or_insert_with(|| Box::new([Inst::EMPTY; SLOTS]));
         page[((pc >> 1) as usize) & (SLOTS - 1)] = inst;
-        Ok(inst)
+        Ok(())
     }
 
-    /// Drop the cached page at `base` (and the one before it, whose last instruction may straddle
-    /// into this page).
-    pub fn invalidate(&mut self, base: u32) {
-        let p = (base >> PAGE_SHIFT) as usize;
-        self.pages[p] = None;
-        if p > 0 {
-            self.pages[p - 1] = None;
+    /// Drop the cached instructions that a 1- to 4-byte store at `addr` overwrote: those starting
+    /// at `addr - 2` (a 32-bit instruction reaching into the store) up to `addr + 3`.
+    pub fn invalidate(&mut self, addr: u32) {
+        let start = (addr & !1).wrapping_sub(2);
+        for a in (0..4).map(|k| start.wrapping_add(2 * k)) {
+            if let Some(p) = &mut self.pages[(a >> PAGE_SHIFT) as usize] {
+                p[((a >> 1) as usize) & (SLOTS - 1)] = Inst::EMPTY;
+            }
         }
     }
 }

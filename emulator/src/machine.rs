@@ -225,49 +225,45 @@ impl Machine {
     #[inline(always)]
     fn step(&mut self, c: usize) -> Step {
         let h = &mut self.harts[c];
-        let next = match self.cache.get(h.pc, &mut self.bus) {
-            Ok(inst) => match (inst.exec)(h, &inst, &mut self.bus) {
-                Next::Seq => {
-                    h.pc = h.pc.wrapping_add(inst.len as u32);
-                    Next::Seq
-                }
-                Next::Jump(t) => {
-                    h.pc = t;
-                    Next::Seq
-                }
-                Next::Sleep => {
-                    h.pc = h.pc.wrapping_add(inst.len as u32);
-                    Next::Sleep
-                }
-                t => t,
-            },
-            Err(e) => Next::Trap(e),
-        };
         h.cycle += 1;
-        match next {
+        let inst = match self.cache.get(h.pc, &mut self.bus) {
+            Ok(i) => i,
+            Err(e) => return self.trap(c, e),
+        };
+        let slept = match (inst.exec)(h, inst, &mut self.bus) {
             Next::Seq => {
-                h.instret += 1;
-                self.after_instruction()
+                h.pc = h.pc.wrapping_add(inst.len as u32);
+                false
+            }
+            Next::Jump(t) => {
+                h.pc = t;
+                false
             }
             Next::Sleep => {
-                h.instret += 1;
-                match self.after_instruction() {
-                    Step::Ran => Step::Slept,
-                    s => s,
-                }
+                h.pc = h.pc.wrapping_add(inst.len as u32);
+                true
             }
-            Next::Trap(e) => self.trap(c, e),
-            Next::Jump(_) => unreachable!("jumps are resolved above"),
+            Next::Trap(e) => return self.trap(c, e),
+        };
+        h.instret += 1;
+        let step = if self.bus.attention() {
+            self.attend()
+        } else {
+            Step::Ran
+        };
+        match step {
+            Step::Ran if slept => Step::Slept,
+            s => s,
         }
     }
 
-    #[inline(always)]
-    fn after_instruction(&mut self) -> Step {
-        if let Some(pages) = self.bus.take_dirty_code() {
-            for p in pages {
-                self.cache.invalidate(p);
-            }
+    /// Handle what the bus flagged: stores into cached code, a request to stop.
+    #[cold]
+    fn attend(&mut self) -> Step {
+        while let Some(a) = self.bus.pop_dirty_code() {
+            self.cache.invalidate(a);
         }
+        self.bus.clear_attention();
         match self.bus.stop {
             None => Step::Ran,
             Some(s) => Step::Stopped(match s {

@@ -15,8 +15,9 @@
 //! end-of-computation register, asks the run to stop (see [`Stop`]). Bytes stored to the console
 //! register are collected as the program's output.
 //!
-//! The bus also tracks which 4 KiB pages hold predecoded code, so that a store into cached code
-//! invalidates it (the run loop reads [`Bus::take_dirty_code`]).
+//! The bus also tracks which 4 KiB pages hold predecoded code and reports stores into them (the run
+//! loop reads [`Bus::pop_dirty_code`] and drops the cached instructions at those addresses), so
+//! self-modifying code stays correct while data that shares a page with code costs little.
 
 use cost_models::memory_map as map;
 
@@ -76,10 +77,16 @@ const PAGE_SHIFT: u32 = 12;
 #[derive(Debug)]
 pub struct Bus {
     regions: Vec<Region>,
+    /// Region index + 1 for each MiB of the address space (0: nothing mapped there); an access
+    /// looks up its MiB, then checks the offset against that region's size.
+    by_mib: Vec<u8>,
     /// Address of the HTIF `tohost` word, when the program has one.
     pub tohost: Option<u32>,
-    /// Set when the program asks to stop.
+    /// Set when the program asks to stop (also raises `attention`).
     pub stop: Option<Stop>,
+    /// Something needs the run loop's attention after this instruction: a stop request or a
+    /// store into a page of cached code.
+    attention: bool,
     /// Bytes the program wrote to the console register.
     pub console: Vec<u8>,
     ctrl: [u32; CTRL_WORDS],
@@ -122,10 +129,20 @@ impl Bus {
             });
         }
         regions.sort_by_key(|r| r.base);
+        let mut by_mib = vec![0u8; 1 << 12];
+        for (i, r) in regions.iter().enumerate() {
+            let last = (r.base as u64 + r.size as u64 - 1) >> 20;
+            for m in (r.base >> 20) as u64..=last {
+                assert_eq!(by_mib[m as usize], 0, "two regions share a MiB of the address map");
+                by_mib[m as usize] = i as u8 + 1;
+            }
+        }
         Bus {
             regions,
+            by_mib,
             tohost: None,
             stop: None,
+            attention: false,
             console: Vec::new(),
             ctrl: [0; CTRL_WORDS],
             code_pages: vec![0; 1 << (32 - PAGE_SHIFT - 6)],
@@ -142,7 +159,15 @@ impl Bus {
     /// The region holding `addr`.
     #[inline(always)]
     pub fn region_index(&self, addr: u32) -> Option<usize> {
-        self.regions.iter().position(|r| r.offset(addr).is_some())
+        let i = (self.by_mib[(addr >> 20) as usize] as usize).checked_sub(1)?;
+        self.regions[i].offset(addr).map(|_| i)
+    }
+
+    /// The region holding `addr` and the offset in it.
+    #[inline(always)]
+    fn locate(&self, addr: u32) -> Option<(usize, usize)> {
+        let i = (self.by_mib[(addr >> 20) as usize] as usize).checked_sub(1)?;
+        self.regions[i].offset(addr).map(|off| (i, off))
     }
 
     /// Is `[addr, addr + len)` inside one RAM region?
@@ -155,23 +180,25 @@ impl Bus {
     }
 
     /// Load `size` (1, 2 or 4) bytes, little-endian, zero-extended.
-    #[inline]
+    #[inline(always)]
     pub fn load(&mut self, addr: u32, size: u32) -> Result<u32, Fault> {
         if addr & (size - 1) == 0 {
-            let mut periph = false;
-            for r in &self.regions {
-                if let Some(off) = r.offset(addr) {
-                    match &r.kind {
-                        Kind::Ram(m) => return Ok(read_le(m, off, size)),
-                        Kind::Peripherals => periph = true,
-                    }
-                    break;
+            if let Some((i, off)) = self.locate(addr) {
+                if let Kind::Ram(m) = &self.regions[i].kind {
+                    return Ok(read_le(m, off, size));
                 }
             }
-            return if periph {
-                self.periph_load(addr, size)
-            } else {
-                Err(Fault { addr })
+        }
+        self.load_slow(addr, size)
+    }
+
+    /// Misaligned, device and unmapped loads.
+    #[cold]
+    fn load_slow(&mut self, addr: u32, size: u32) -> Result<u32, Fault> {
+        if addr & (size - 1) == 0 {
+            return match self.locate(addr) {
+                Some(_) => self.periph_load(addr, size),
+                None => Err(Fault { addr }),
             };
         }
         let mut v = 0;
@@ -183,8 +210,26 @@ impl Bus {
     }
 
     /// Store the low `size` (1, 2 or 4) bytes of `val`, little-endian.
-    #[inline]
+    #[inline(always)]
     pub fn store(&mut self, addr: u32, size: u32, val: u32) -> Result<(), Fault> {
+        if addr & (size - 1) == 0
+            && self.reservations.is_empty()
+            && self.tohost != Some(addr & !3)
+        {
+            if let Some((i, off)) = self.locate(addr) {
+                if let Kind::Ram(m) = &mut self.regions[i].kind {
+                    write_le(m, off, size, val);
+                    self.note_code_write(addr);
+                    return Ok(());
+                }
+            }
+        }
+        self.store_slow(addr, size, val)
+    }
+
+    /// Misaligned, device, unmapped, `tohost` and reserved-word stores.
+    #[cold]
+    fn store_slow(&mut self, addr: u32, size: u32, val: u32) -> Result<(), Fault> {
         if addr & (size - 1) != 0 {
             // Check every byte first so a faulting misaligned store changes nothing.
             for k in 0..size {
@@ -194,34 +239,26 @@ impl Bus {
                 }
             }
             for k in 0..size {
-                self.store(addr.wrapping_add(k), 1, val >> (8 * k))?;
+                self.store_slow(addr.wrapping_add(k), 1, val >> (8 * k))?;
             }
             return Ok(());
         }
-        self.note_code_write(addr);
         if !self.reservations.is_empty() {
             self.reservations.retain(|&(_, a)| a != addr & !3);
         }
         if Some(addr & !3) == self.tohost && val != 0 && addr & 3 == 0 {
-            self.stop = Some(Stop::Tohost(val));
+            self.request_stop(Stop::Tohost(val));
         }
-        let mut periph = false;
-        for r in &mut self.regions {
-            if let Some(off) = r.offset(addr) {
-                match &mut r.kind {
-                    Kind::Ram(m) => {
-                        write_le(m, off, size, val);
-                        return Ok(());
-                    }
-                    Kind::Peripherals => periph = true,
+        match self.locate(addr) {
+            Some((i, off)) => match &mut self.regions[i].kind {
+                Kind::Ram(m) => {
+                    write_le(m, off, size, val);
+                    self.note_code_write(addr);
+                    Ok(())
                 }
-                break;
-            }
-        }
-        if periph {
-            self.periph_store(addr, size, val)
-        } else {
-            Err(Fault { addr })
+                Kind::Peripherals => self.periph_store(addr, size, val),
+            },
+            None => Err(Fault { addr }),
         }
     }
 
@@ -240,14 +277,13 @@ impl Bus {
         let mut v = 0;
         for k in 0..size {
             let a = addr.wrapping_add(k);
-            let byte = self
-                .regions
-                .iter()
-                .find_map(|r| match (&r.kind, r.offset(a)) {
-                    (Kind::Ram(m), Some(off)) => Some(m[off]),
-                    _ => None,
-                })
-                .ok_or(Fault { addr: a })?;
+            let byte = match self.locate(a) {
+                Some((i, off)) => match &self.regions[i].kind {
+                    Kind::Ram(m) => m[off],
+                    Kind::Peripherals => return Err(Fault { addr: a }),
+                },
+                None => return Err(Fault { addr: a }),
+            };
             v |= (byte as u32) << (8 * k);
         }
         Ok(v)
@@ -302,21 +338,33 @@ impl Bus {
     #[inline(always)]
     fn note_code_write(&mut self, addr: u32) {
         let p = (addr >> PAGE_SHIFT) as usize;
-        let bit = 1u64 << (p & 63);
-        if self.code_pages[p >> 6] & bit != 0 {
-            self.code_pages[p >> 6] &= !bit;
-            self.dirty_code.push(p as u32 * (1 << PAGE_SHIFT));
+        if self.code_pages[p >> 6] & (1u64 << (p & 63)) != 0 {
+            self.dirty_code.push(addr);
+            self.attention = true;
         }
     }
 
-    /// Take the base addresses of code pages written since the last call.
+    /// Ask the run to stop after the current instruction.
+    pub fn request_stop(&mut self, s: Stop) {
+        self.stop = Some(s);
+        self.attention = true;
+    }
+
+    /// Does the run loop need to look at the bus (stop request, code written)?
     #[inline(always)]
-    pub fn take_dirty_code(&mut self) -> Option<Vec<u32>> {
-        if self.dirty_code.is_empty() {
-            None
-        } else {
-            Some(std::mem::take(&mut self.dirty_code))
-        }
+    pub fn attention(&self) -> bool {
+        self.attention
+    }
+
+    /// The run loop has handled what raised `attention` (the stop request stays recorded).
+    pub fn clear_attention(&mut self) {
+        self.attention = false;
+    }
+
+    /// Take one address written, since the last call, in a page that holds predecoded code.
+    #[inline(always)]
+    pub fn pop_dirty_code(&mut self) -> Option<u32> {
+        self.dirty_code.pop()
     }
 
     fn periph_load(&mut self, addr: u32, size: u32) -> Result<u32, Fault> {
@@ -329,7 +377,7 @@ impl Bus {
 
     fn periph_store(&mut self, addr: u32, size: u32, val: u32) -> Result<(), Fault> {
         if addr == EOC && size == 4 {
-            self.stop = Some(Stop::Eoc(val));
+            self.request_stop(Stop::Eoc(val));
             return Ok(());
         }
         if addr == CONSOLE {
@@ -406,10 +454,11 @@ mod tests {
     fn code_write_invalidates() {
         let mut b = Bus::gap9(0);
         b.mark_code(map::L1_BASE + 0x10);
-        assert!(b.take_dirty_code().is_none());
+        assert!(b.pop_dirty_code().is_none());
         b.store(map::L1_BASE + 0x20, 4, 0).unwrap();
-        assert_eq!(b.take_dirty_code(), Some(vec![map::L1_BASE]));
-        b.store(map::L1_BASE + 0x20, 4, 0).unwrap();
-        assert!(b.take_dirty_code().is_none());
+        assert_eq!(b.pop_dirty_code(), Some(map::L1_BASE + 0x20));
+        assert!(b.pop_dirty_code().is_none());
+        b.store(map::L1_BASE + 0x1000, 4, 0).unwrap();
+        assert!(b.pop_dirty_code().is_none());
     }
 }

@@ -1,0 +1,40 @@
+# Compute-heavy program for the emulator speed benchmark: a loop nest mixing integer arithmetic,
+# multiplies, loads and stores, float multiply/add/fma and branches (values stay normal floats).
+RVTEST_CODE_BEGIN
+    li s0, 40000
+    la s1, ints
+    la s2, floats
+    la t0, half
+    flw fa2, 0(t0)
+    fmv.w.x fa0, zero
+    li a2, 0
+    li a3, 0
+outer:
+    li t0, 16
+    mv t1, s1
+    mv t2, s2
+inner:
+    lw a0, 0(t1)
+    mul a1, a0, a0
+    add a2, a2, a1
+    xor a3, a3, a0
+    srli a4, a1, 3
+    sw a4, 64(t1)
+    flw fa1, 0(t2)
+    fmul.s fa0, fa0, fa2
+    fmadd.s fa0, fa1, fa1, fa0
+    addi t1, t1, 4
+    addi t2, t2, 4
+    addi t0, t0, -1
+    bnez t0, inner
+    addi s0, s0, -1
+    bnez s0, outer
+    fsw fa0, 0(s2)
+    RVTEST_PASS
+RVTEST_CODE_END
+RVTEST_DATA_BEGIN
+    .align 4
+half: .float 0.5
+ints: .word 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16
+    .space 64
+floats: .float 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2
