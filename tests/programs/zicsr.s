@@ -1,6 +1,7 @@
 # Zicsr and machine mode: CSR read/write/set/clear (register and immediate forms), counters,
 # misa and mhartid, and traps: ecall, ebreak, an illegal instruction and an unknown CSR, each
-# delivered to mtvec with mcause, mepc and mtval, and mret back.
+# delivered to mtvec with mcause, mepc and mtval, and mret back; an instruction access fault on a
+# jump to unmapped memory.
 RVTEST_CODE_BEGIN
     la t0, handler
     csrw mtvec, t0
@@ -75,14 +76,30 @@ RVTEST_CODE_BEGIN
     andi a0, a0, 8
     CHECK 21, a0, 8
     csrci mstatus, 8
+    # A jump to unmapped memory: instruction access fault with mtval = mepc = the target; the
+    # handler resumes at s5 for that cause.
+    la s5, 10f
+    li t0, 0x20000000
+    jalr ra, 0(t0)
+    j fail
+10: CHECK 22, s2, 1
+    CHECK 23, s3, 0x20000000
+    CHECK 24, s6, 0x20000000
     RVTEST_PASS
 
     .align 2
 handler:
     csrr s2, mcause
     csrr s3, mtval
+    csrr s6, mepc
     addi s4, s4, 1
+    li t0, 1
+    bne s2, t0, 11f
     csrr t0, mepc
+    mv t0, s5
+    csrw mepc, t0
+    j 12f
+11: csrr t0, mepc
     # Step over the trapping instruction: 2 or 4 bytes.
     lhu t1, 0(t0)
     andi t1, t1, 3
@@ -91,6 +108,6 @@ handler:
     bne t1, t2, 9f
     addi t0, t0, 2
 9:  csrw mepc, t0
-    mret
+12: mret
 RVTEST_CODE_END
 RVTEST_DATA_BEGIN
