@@ -13,6 +13,7 @@
 //! | `{hi20}` | `imm >> 12` as an unsigned decimal (lui, auipc) |
 //! | `{rm}` | `, rne` … `, rmm`, `, dyn`: the rounding mode |
 //! | `{rmimm}` | the second small immediate kept in `rm`, decimal |
+//! | `{rmsimm}` | `rm` as a signed (`i8`) decimal: the compare immediate of `cv.beqimm`/`cv.bneimm` |
 //! | `{csr}` | CSR by name, or its number |
 //! | `{aqrl}` | `.aq`, `.rl` or `.aqrl` from the `rm` field of an atomic |
 //! | `{zimm}` | the `rs1` field as a 5-bit unsigned immediate (CSR immediates) |
@@ -65,6 +66,7 @@ pub fn render(e: &Encoding, i: &Inst) -> String {
                 out.push_str(RM[i.rm as usize & 7]);
             }
             "rmimm" => out.push_str(&i.rm.to_string()),
+            "rmsimm" => out.push_str(&(i.rm as i8).to_string()),
             "csr" => {
                 let n = (i.imm as u32) & 0xfff;
                 match crate::csr::name(n) {
