@@ -436,4 +436,45 @@ mod tests {
         assert!(decode(rr(0b000_0011, A0, A1, A2)).is_none());
         assert!(decode(rr(0b000_1110, A0, A1, A2)).is_none());
     }
+
+    /// Every row of the scalar CORE-V extensions is exercised by at least one LLVM vector (the
+    /// vector test itself only checks the vectors that exist).
+    #[test]
+    fn vectors_cover_every_scalar_xcv_row() {
+        use crate::isa::registry;
+        let exts = [
+            "xcvmem",
+            "xcvalu",
+            "xcvbi",
+            "xcvmac",
+            "xcvbitmanip",
+            "xcvelw",
+        ];
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/vectors");
+        let mut hit = std::collections::HashSet::new();
+        for ext in exts {
+            let text = std::fs::read_to_string(dir.join(format!("{ext}.vec"))).unwrap();
+            for line in text
+                .lines()
+                .filter(|l| !l.starts_with('#') && !l.is_empty())
+            {
+                let word = u32::from_str_radix(line.split(' ').next().unwrap(), 16).unwrap();
+                hit.insert(decode(word).unwrap().id as usize);
+            }
+        }
+        let missing: Vec<_> = registry()
+            .rows
+            .iter()
+            .enumerate()
+            .filter(|(id, e)| exts.contains(&e.ext) && !hit.contains(id))
+            .map(|(_, e)| format!("{} {:08x}", e.name, e.matches))
+            .collect();
+        assert!(missing.is_empty(), "rows without a vector: {missing:?}");
+        let rows = registry()
+            .rows
+            .iter()
+            .filter(|e| exts.contains(&e.ext))
+            .count();
+        assert_eq!(rows, 24 + 31 + 2 + 18 + 16 + 1);
+    }
 }
