@@ -1,5 +1,0 @@
-//! xcvsimd (not yet implemented).
-
-use super::Encoding;
-
-pub static ENCODINGS: &[Encoding] = &[];
