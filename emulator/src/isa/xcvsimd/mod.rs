@@ -13,10 +13,15 @@
 //! low lane of `rs2` (`.sc`), or the immediate replicated to every lane (`.sci`), sign- or
 //! zero-extended as the operation defines. Results wrap to the lane width; no flags are produced.
 //!
-//! The families live in submodules: [`arith`] (add ... and, abs) and [`cmp`] (comparisons).
+//! The families live in submodules: [`arith`] (add ... and, abs), [`cmp`] (comparisons),
+//! [`dot`] (dot products), [`shuffle`] (extract, insert, shuffle, pack) and [`cplx`] (complex
+//! numbers).
 
 pub mod arith;
 pub mod cmp;
+pub mod cplx;
+pub mod dot;
+pub mod shuffle;
 #[cfg(test)]
 mod tests;
 
@@ -302,4 +307,5 @@ fn uimm6(w: u32) -> Option<Ops> {
 }
 
 /// Every xcvsimd row.
-pub static ENCODINGS: &[Encoding] = table![arith::ROWS, cmp::ROWS];
+pub static ENCODINGS: &[Encoding] =
+    table![arith::ROWS, dot::ROWS, shuffle::ROWS, cmp::ROWS, cplx::ROWS];

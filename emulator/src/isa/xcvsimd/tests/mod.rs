@@ -3,6 +3,8 @@
 //! "rs2" value of a case is the raw 6-bit immediate field.
 
 mod alu;
+mod mul;
+mod perm;
 
 use super::{MASK_RI, MASK_RR};
 use crate::hart::Hart;
@@ -64,11 +66,11 @@ fn table_has_every_llvm_instruction_once() {
         .iter()
         .filter(|e| e.ext == "xcvsimd")
         .collect();
-    assert_eq!(rows.len(), 146);
+    assert_eq!(rows.len(), 220);
     let mut names: Vec<_> = rows.iter().map(|e| e.name).collect();
     names.sort();
     names.dedup();
-    assert_eq!(names.len(), 146);
+    assert_eq!(names.len(), 220);
     for e in rows {
         let mul = e.name.contains("dot") || e.name.starts_with("cv.cplxmul");
         let want = if mul { Class::Mul } else { Class::Alu };
@@ -82,10 +84,21 @@ fn sci_immediates_are_sign_or_zero_extended() {
     assert_eq!(imm("cv.add.sci.h", 32), -32);
     assert_eq!(imm("cv.add.sci.b", 31), 31);
     assert_eq!(imm("cv.cmpgt.sci.h", 63), -1);
-    for name in ["cv.avgu.sci.h", "cv.minu.sci.b", "cv.cmpleu.sci.h"] {
+    assert_eq!(imm("cv.dotsp.sci.b", 33), -31);
+    for name in [
+        "cv.avgu.sci.h",
+        "cv.minu.sci.b",
+        "cv.cmpleu.sci.h",
+        "cv.dotup.sci.b",
+    ] {
         assert_eq!(imm(name, 63), 63, "{name}");
     }
-    for name in ["cv.srl.sci.h", "cv.sll.sci.b"] {
+    for name in [
+        "cv.srl.sci.h",
+        "cv.extract.b",
+        "cv.insert.h",
+        "cv.shufflei2.sci.b",
+    ] {
         assert_eq!(imm(name, 32), 32, "{name}");
     }
 }
