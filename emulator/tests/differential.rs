@@ -29,7 +29,8 @@
 //!   the FPU module): we must reject the word, so that no other row claims it.
 //! * `fence` with nonzero `fm`, `rs1` or `rd` and `fence.i` with nonzero `imm`, `rs1` or `rd`:
 //!   riscv-decode rejects them, but the spec says base implementations ignore those fields (and
-//!   treat reserved `fm` values as `fm = 0`), so we decode them as `fence`/`fence.i`.
+//!   treat reserved `fm` values as `fm = 0`), so we decode them as `fence`/`fence.i`. Likewise
+//!   `fence.tso` (`fm = 1000`), which riscv-decode does not know.
 
 use emulator::isa::{decode, registry, Inst};
 use riscv_decode::types::{BType, CsrIType, CsrType, IType, JType, R4Type, RType, SType, UType};
@@ -377,6 +378,7 @@ fn agree(w: u32, ours: Option<Inst>, e: &Expect) -> Result<(), String> {
 fn fence_with_ignored_fields(w: u32, name: &str) -> bool {
     match name {
         "fence" => w & 0xf00f_8f80 != 0,
+        "fence.tso" => true,
         "fence.i" => w & 0xffff_8f80 != 0,
         _ => false,
     }

@@ -231,6 +231,17 @@ pub static ENCODINGS: &[Encoding] = &[
         System,
         fence,
     ),
+    // fence.tso (fm = 1000, rw, rw) is an ordinary fence here; its own row gives LLVM's name.
+    Encoding::new(
+        "rv32i",
+        "fence.tso",
+        0xffff_ffff,
+        0x8330_000f,
+        o::none,
+        "",
+        System,
+        fence,
+    ),
     Encoding::new(
         "rv32i",
         "ecall",
@@ -267,6 +278,8 @@ mod tests {
             (0xfe00_0ee3, "beq zero, zero, -4"),
             (0x4015_d513, "srai a0, a1, 1"),
             (0x0ff0_000f, "fence iorw, iorw"),
+            (0x8330_000f, "fence.tso"),
+            (0x8ff0_000f, "fence iorw, iorw"),
         ];
         for (w, text) in cases {
             assert_eq!(decode(w).unwrap().disasm(), text, "{w:08x}");
