@@ -26,7 +26,7 @@ use super::operands::{bit, bits, sext};
 use super::rv32i::{
     add, addi, and, andi, beq, bne, ebreak, jal, jalr, lui, lw, or, slli, srai, srli, sub, sw, xor,
 };
-use super::{Class, Encoding, Ops};
+use super::{Class, Encoding, ExecFn, OperandFn, Ops};
 use crate::isa::f::{flw, fsw};
 
 /// `sp` (x2), the implicit base register of the stack-pointer-relative forms.
@@ -334,124 +334,69 @@ const CR_RS2: u32 = 0xf07f;
 const ALL: u32 = 0xffff;
 
 const R_I: &str = " {rd}, {imm}";
+const R_U: &str = " {rd}, {uimm}";
+const LUI: &str = " {rd}, {hi20}";
+const SPN: &str = " {rd}, {rs1}, {uimm}";
+const OFF: &str = " {imm}";
+const CB: &str = " {rs1}, {imm}";
 const LD: &str = " {rd}, {imm}({rs1})";
 const FLD: &str = " {fd}, {imm}({rs1})";
 const ST: &str = " {rs2}, {imm}({rs1})";
 const FST: &str = " {fs2}, {imm}({rs1})";
-const CA_S: &str = " {rd}, {rs2}";
+const RR: &str = " {rd}, {rs2}";
+const JR: &str = " {rs1}";
+
+/// A row of the `c` extension.
+const fn c(
+    name: &'static str,
+    mask: u32,
+    matches: u32,
+    operands: OperandFn,
+    syntax: &'static str,
+    class: Class,
+    exec: ExecFn,
+) -> Encoding {
+    Encoding::new("c", name, mask, matches, operands, syntax, class, exec)
+}
 
 use Class::*;
 /// The compressed rows.
 pub static ENCODINGS: &[Encoding] = &[
     // Quadrant 0.
-    Encoding::new(
-        "c",
-        "c.addi4spn",
-        OP3,
-        0x0000,
-        addi4spn_ops,
-        " {rd}, {rs1}, {uimm}",
-        Alu,
-        addi,
-    ),
-    Encoding::new("c", "c.lw", OP3, 0x4000, cl_ops, LD, Load, lw),
-    Encoding::new("c", "c.flw", OP3, 0x6000, cl_ops, FLD, Load, flw),
-    Encoding::new("c", "c.sw", OP3, 0xc000, cs_ops, ST, Store, sw),
-    Encoding::new("c", "c.fsw", OP3, 0xe000, cs_ops, FST, Store, fsw),
+    c("c.addi4spn", OP3, 0x0000, addi4spn_ops, SPN, Alu, addi),
+    c("c.lw", OP3, 0x4000, cl_ops, LD, Load, lw),
+    c("c.flw", OP3, 0x6000, cl_ops, FLD, Load, flw),
+    c("c.sw", OP3, 0xc000, cs_ops, ST, Store, sw),
+    c("c.fsw", OP3, 0xe000, cs_ops, FST, Store, fsw),
     // Quadrant 1.
-    Encoding::new("c", "c.nop", ALL, 0x0001, addi_ops, "", Alu, addi),
-    Encoding::new("c", "c.nop", OP3_RD, 0x0001, addi_ops, " {imm}", Alu, addi),
-    Encoding::new("c", "c.addi", OP3, 0x0001, addi_ops, R_I, Alu, addi),
-    Encoding::new("c", "c.jal", OP3, 0x2001, jal_ops, " {imm}", Jal, jal),
-    Encoding::new("c", "c.li", OP3, 0x4001, li_ops, R_I, Alu, addi),
-    Encoding::new(
-        "c",
-        "c.addi16sp",
-        OP3_RD,
-        0x6101,
-        addi16sp_ops,
-        R_I,
-        Alu,
-        addi,
-    ),
-    Encoding::new(
-        "c",
-        "c.lui",
-        OP3,
-        0x6001,
-        lui_ops,
-        " {rd}, {hi20}",
-        Alu,
-        lui,
-    ),
-    Encoding::new(
-        "c",
-        "c.srli",
-        OP3_F2,
-        0x8001,
-        shift_ops,
-        " {rd}, {uimm}",
-        Alu,
-        srli,
-    ),
-    Encoding::new(
-        "c",
-        "c.srai",
-        OP3_F2,
-        0x8401,
-        shift_ops,
-        " {rd}, {uimm}",
-        Alu,
-        srai,
-    ),
-    Encoding::new("c", "c.andi", OP3_F2_NO12, 0x8801, andi_ops, R_I, Alu, andi),
-    Encoding::new("c", "c.sub", CA, 0x8c01, ca_ops, CA_S, Alu, sub),
-    Encoding::new("c", "c.xor", CA, 0x8c21, ca_ops, CA_S, Alu, xor),
-    Encoding::new("c", "c.or", CA, 0x8c41, ca_ops, CA_S, Alu, or),
-    Encoding::new("c", "c.and", CA, 0x8c61, ca_ops, CA_S, Alu, and),
-    Encoding::new("c", "c.j", OP3, 0xa001, j_ops, " {imm}", Jal, jal),
-    Encoding::new(
-        "c",
-        "c.beqz",
-        OP3,
-        0xc001,
-        cb_ops,
-        " {rs1}, {imm}",
-        Branch,
-        beq,
-    ),
-    Encoding::new(
-        "c",
-        "c.bnez",
-        OP3,
-        0xe001,
-        cb_ops,
-        " {rs1}, {imm}",
-        Branch,
-        bne,
-    ),
+    c("c.nop", ALL, 0x0001, addi_ops, "", Alu, addi),
+    c("c.nop", OP3_RD, 0x0001, addi_ops, OFF, Alu, addi),
+    c("c.addi", OP3, 0x0001, addi_ops, R_I, Alu, addi),
+    c("c.jal", OP3, 0x2001, jal_ops, OFF, Jal, jal),
+    c("c.li", OP3, 0x4001, li_ops, R_I, Alu, addi),
+    c("c.addi16sp", OP3_RD, 0x6101, addi16sp_ops, R_I, Alu, addi),
+    c("c.lui", OP3, 0x6001, lui_ops, LUI, Alu, lui),
+    c("c.srli", OP3_F2, 0x8001, shift_ops, R_U, Alu, srli),
+    c("c.srai", OP3_F2, 0x8401, shift_ops, R_U, Alu, srai),
+    c("c.andi", OP3_F2_NO12, 0x8801, andi_ops, R_I, Alu, andi),
+    c("c.sub", CA, 0x8c01, ca_ops, RR, Alu, sub),
+    c("c.xor", CA, 0x8c21, ca_ops, RR, Alu, xor),
+    c("c.or", CA, 0x8c41, ca_ops, RR, Alu, or),
+    c("c.and", CA, 0x8c61, ca_ops, RR, Alu, and),
+    c("c.j", OP3, 0xa001, j_ops, OFF, Jal, jal),
+    c("c.beqz", OP3, 0xc001, cb_ops, CB, Branch, beq),
+    c("c.bnez", OP3, 0xe001, cb_ops, CB, Branch, bne),
     // Quadrant 2.
-    Encoding::new(
-        "c",
-        "c.slli",
-        OP4,
-        0x0002,
-        slli_ops,
-        " {rd}, {uimm}",
-        Alu,
-        slli,
-    ),
-    Encoding::new("c", "c.lwsp", OP3, 0x4002, lwsp_ops, LD, Load, lw),
-    Encoding::new("c", "c.flwsp", OP3, 0x6002, flwsp_ops, FLD, Load, flw),
-    Encoding::new("c", "c.jr", CR_RS2, 0x8002, jr_ops, " {rs1}", Jalr, jalr),
-    Encoding::new("c", "c.mv", OP4, 0x8002, mv_ops, CA_S, Alu, add),
-    Encoding::new("c", "c.ebreak", ALL, 0x9002, no_ops, "", System, ebreak),
-    Encoding::new(
-        "c", "c.jalr", CR_RS2, 0x9002, jalr_ops, " {rs1}", Jalr, jalr,
-    ),
-    Encoding::new("c", "c.add", OP4, 0x9002, add_ops, CA_S, Alu, add),
-    Encoding::new("c", "c.swsp", OP3, 0xc002, css_ops, ST, Store, sw),
-    Encoding::new("c", "c.fswsp", OP3, 0xe002, css_ops, FST, Store, fsw),
+    c("c.slli", OP4, 0x0002, slli_ops, R_U, Alu, slli),
+    c("c.lwsp", OP3, 0x4002, lwsp_ops, LD, Load, lw),
+    c("c.flwsp", OP3, 0x6002, flwsp_ops, FLD, Load, flw),
+    c("c.jr", CR_RS2, 0x8002, jr_ops, JR, Jalr, jalr),
+    c("c.mv", OP4, 0x8002, mv_ops, RR, Alu, add),
+    c("c.ebreak", ALL, 0x9002, no_ops, "", System, ebreak),
+    c("c.jalr", CR_RS2, 0x9002, jalr_ops, JR, Jalr, jalr),
+    c("c.add", OP4, 0x9002, add_ops, RR, Alu, add),
+    c("c.swsp", OP3, 0xc002, css_ops, ST, Store, sw),
+    c("c.fswsp", OP3, 0xe002, css_ops, FST, Store, fsw),
 ];
 
 #[cfg(test)]
