@@ -28,21 +28,36 @@ fn main() {
         let leaks = k.starts_with("CARGO_") && k != "CARGO_HOME"
             || matches!(
                 k.as_str(),
-                "RUSTFLAGS" | "RUSTC_WRAPPER" | "RUSTC_WORKSPACE_WRAPPER" | "MAKEFLAGS" | "MFLAGS"
-                    | "TARGET" | "HOST" | "OUT_DIR" | "PROFILE" | "OPT_LEVEL" | "DEBUG"
-                    | "NUM_JOBS" | "RUSTC_LINKER"
+                "RUSTFLAGS"
+                    | "RUSTC_WRAPPER"
+                    | "RUSTC_WORKSPACE_WRAPPER"
+                    | "MAKEFLAGS"
+                    | "MFLAGS"
+                    | "TARGET"
+                    | "HOST"
+                    | "OUT_DIR"
+                    | "PROFILE"
+                    | "OPT_LEVEL"
+                    | "DEBUG"
+                    | "NUM_JOBS"
+                    | "RUSTC_LINKER"
             );
         if leaks {
             cmd.env_remove(&k);
         }
     }
-    let status = cmd.status().expect("cannot run cargo to build the firmware");
+    let status = cmd
+        .status()
+        .expect("cannot run cargo to build the firmware");
     if !status.success() {
         panic!(
             "building the firmware failed; is the target installed? \
              run `rustup target add {TARGET}`"
         );
     }
-    let elf = target_dir.join(TARGET).join("release").join("mclsim-firmware");
+    let elf = target_dir
+        .join(TARGET)
+        .join("release")
+        .join("mclsim-firmware");
     println!("cargo:rustc-env=MCLSIM_FIRMWARE_ELF={}", elf.display());
 }

@@ -6,7 +6,11 @@ use clap::{Parser, Subcommand};
 mod commands;
 
 #[derive(Parser)]
-#[command(name = "mclsim", version, about = "GAP9 cluster emulator and MCL workbench for nano-drones")]
+#[command(
+    name = "mclsim",
+    version,
+    about = "GAP9 cluster emulator and MCL workbench for nano-drones"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -79,18 +79,30 @@ fn not_an_elf() {
 
 #[test]
 fn wrong_class() {
-    assert_error("elf64.elf", &elf(&[(0x1c01_0000, PROGRAM, 16)], 2, 243), "ELF64, expected ELF32");
+    assert_error(
+        "elf64.elf",
+        &elf(&[(0x1c01_0000, PROGRAM, 16)], 2, 243),
+        "ELF64, expected ELF32",
+    );
 }
 
 #[test]
 fn wrong_machine() {
-    assert_error("x86.elf", &elf(&[(0x1c01_0000, PROGRAM, 16)], 1, 3), "e_machine = 3");
+    assert_error(
+        "x86.elf",
+        &elf(&[(0x1c01_0000, PROGRAM, 16)], 1, 3),
+        "e_machine = 3",
+    );
 }
 
 #[test]
 fn segment_outside_memory() {
     let bytes = elf(&[(0x2000_0000, PROGRAM, 16)], 1, 243);
-    assert_error("outside.elf", &bytes, "segment at 0x20000000 of 16 bytes lies outside mapped RAM");
+    assert_error(
+        "outside.elf",
+        &bytes,
+        "segment at 0x20000000 of 16 bytes lies outside mapped RAM",
+    );
     // Straddling the end of L1.
     let bytes = elf(&[(0x1001_fff8, PROGRAM, 16)], 1, 243);
     assert_error("straddle.elf", &bytes, "outside mapped RAM");
@@ -101,8 +113,16 @@ fn segment_outside_memory() {
 
 #[test]
 fn overlapping_segments() {
-    let bytes = elf(&[(0x1c01_0000, PROGRAM, 16), (0x1c01_0008, PROGRAM, 16)], 1, 243);
-    assert_error("overlap.elf", &bytes, "segments overlap: 0x1c010000 and 0x1c010008");
+    let bytes = elf(
+        &[(0x1c01_0000, PROGRAM, 16), (0x1c01_0008, PROGRAM, 16)],
+        1,
+        243,
+    );
+    assert_error(
+        "overlap.elf",
+        &bytes,
+        "segments overlap: 0x1c010000 and 0x1c010008",
+    );
 }
 
 #[test]
@@ -121,7 +141,10 @@ fn truncated_file() {
 #[test]
 fn filesz_larger_than_memsz() {
     let bytes = elf(&[(0x1c01_0000, PROGRAM, 8)], 1, 243);
-    assert!(matches!(Program::parse(&bytes), Err(LoadError::Malformed(_))));
+    assert!(matches!(
+        Program::parse(&bytes),
+        Err(LoadError::Malformed(_))
+    ));
     assert_error("filesz.elf", &bytes, "p_filesz 16 > p_memsz 8");
 }
 
@@ -149,5 +172,8 @@ fn missing_file() {
     let out = mclsim(&["run", "/nonexistent/program.elf"]);
     let t = text(&out);
     assert_eq!(out.status.code(), Some(2), "{t}");
-    assert!(t.starts_with("error: cannot read /nonexistent/program.elf"), "{t}");
+    assert!(
+        t.starts_with("error: cannot read /nonexistent/program.elf"),
+        "{t}"
+    );
 }

@@ -84,7 +84,11 @@ fn unhandled_trap_is_reported() {
 /// A runaway program stops at --max-cycles with a clear message.
 #[test]
 fn runaway_program_hits_cycle_limit() {
-    let elf = assemble("spin", "RVTEST_CODE_BEGIN\n1: j 1b\nRVTEST_CODE_END\nRVTEST_DATA_BEGIN\n", BASE_ATTRS);
+    let elf = assemble(
+        "spin",
+        "RVTEST_CODE_BEGIN\n1: j 1b\nRVTEST_CODE_END\nRVTEST_DATA_BEGIN\n",
+        BASE_ATTRS,
+    );
     let out = mclsim(&["run", elf.to_str().unwrap(), "--max-cycles", "10000"]);
     let t = text(&out);
     assert_eq!(out.status.code(), Some(1), "{t}");
@@ -102,8 +106,14 @@ fn trace_lines() {
     let out = mclsim(&["run", elf.to_str().unwrap(), "--trace"]);
     let err = String::from_utf8_lossy(&out.stderr);
     let lines: Vec<&str> = err.lines().collect();
-    assert!(lines[0].starts_with("core 0: 0x80000000 (0x00000193) addi gp, zero, 0"), "{err}");
-    assert!(lines[1].contains("addi a0, zero, 42 x10 0x0000002a"), "{err}");
+    assert!(
+        lines[0].starts_with("core 0: 0x80000000 (0x00000193) addi gp, zero, 0"),
+        "{err}"
+    );
+    assert!(
+        lines[1].contains("addi a0, zero, 42 x10 0x0000002a"),
+        "{err}"
+    );
     let json = mclsim(&["run", elf.to_str().unwrap(), "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
     assert_eq!(v["status"], "pass");

@@ -68,9 +68,24 @@ const NAMES: &[(u32, &str)] = &[
     (MHARTID, "mhartid"),
 ];
 
-/// The name of a CSR, if it is one the emulator implements.
+/// The name of a CSR, if it is one the emulator implements (as LLVM prints it).
 pub fn name(n: u32) -> Option<&'static str> {
-    NAMES.iter().find(|(k, _)| *k == n).map(|(_, v)| *v)
+    static HPM: std::sync::OnceLock<Vec<(u32, String)>> = std::sync::OnceLock::new();
+    if let Some((_, v)) = NAMES.iter().find(|(k, _)| *k == n) {
+        return Some(v);
+    }
+    let hpm = HPM.get_or_init(|| {
+        let mut v = Vec::new();
+        for i in 3..32 {
+            v.push((0xb00 + i, format!("mhpmcounter{i}")));
+            v.push((0xb80 + i, format!("mhpmcounter{i}h")));
+            v.push((0xc00 + i, format!("hpmcounter{i}")));
+            v.push((0xc80 + i, format!("hpmcounter{i}h")));
+            v.push((0x320 + i, format!("mhpmevent{i}")));
+        }
+        v
+    });
+    hpm.iter().find(|(k, _)| *k == n).map(|(_, v)| v.as_str())
 }
 
 /// `mhpmcounter3..31` (and their high halves) and `mhpmevent3..31`: implemented as read-only zero

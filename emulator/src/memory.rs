@@ -133,7 +133,10 @@ impl Bus {
         for (i, r) in regions.iter().enumerate() {
             let last = (r.base as u64 + r.size as u64 - 1) >> 20;
             for m in (r.base >> 20) as u64..=last {
-                assert_eq!(by_mib[m as usize], 0, "two regions share a MiB of the address map");
+                assert_eq!(
+                    by_mib[m as usize], 0,
+                    "two regions share a MiB of the address map"
+                );
                 by_mib[m as usize] = i as u8 + 1;
             }
         }
@@ -212,9 +215,7 @@ impl Bus {
     /// Store the low `size` (1, 2 or 4) bytes of `val`, little-endian.
     #[inline(always)]
     pub fn store(&mut self, addr: u32, size: u32, val: u32) -> Result<(), Fault> {
-        if addr & (size - 1) == 0
-            && self.reservations.is_empty()
-            && self.tohost != Some(addr & !3)
+        if addr & (size - 1) == 0 && self.reservations.is_empty() && self.tohost != Some(addr & !3)
         {
             if let Some((i, off)) = self.locate(addr) {
                 if let Kind::Ram(m) = &mut self.regions[i].kind {

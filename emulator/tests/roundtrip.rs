@@ -35,6 +35,22 @@ const ATTRS: &str =
 /// * `fence.i`: `imm` (31:20), `rs1` and `rd`, which the spec says implementations ignore.
 const IGNORED: &[(&str, u32)] = &[("fence", 0xf00f_8f80), ("fence.i", 0xffff_8f80)];
 
+/// Words that LLVM's disassembler decodes but its assembler refuses to write back:
+/// * the `cv.{srl,sra,sll}.sci.{h,b}` shifts with an immediate at or above the lane width: LLVM's
+///   assembler takes 0-15 (`.h`) and 0-7 (`.b`); its disassembler (and ours) decode the whole
+///   6-bit field, and the CV32E40P uses only its low 4 or 3 bits;
+/// * `cv.bitrev` with a radix field (bits 29:27) above 3: the assembler takes 0-3, the
+///   disassembler decodes 3 bits, and the hardware uses the low 2.
+///
+/// These words are still checked against `llvm-objdump` by
+/// [`llvm_disassembler_agrees_with_our_decoder`].
+fn assembler_refuses_what_llvm_decodes(name: &str, msg: &str) -> bool {
+    let known = ["cv.srl.sci.", "cv.sra.sci.", "cv.sll.sci.", "cv.bitrev"]
+        .iter()
+        .any(|p| name.starts_with(p));
+    known && msg.contains("immediate must be an integer in the range [0, ")
+}
+
 /// Path of an LLVM tool from the rustup component `llvm-tools`; panics with instructions when it
 /// is not installed.
 fn llvm_tool(name: &str) -> PathBuf {
@@ -207,6 +223,7 @@ fn llvm_reassembles_our_disassembly_to_the_same_encoding() {
             *per_ext.entry(e.ext).or_default() += 1;
             let bytes = match res {
                 Ok(b) => b,
+                Err(msg) if assembler_refuses_what_llvm_decodes(e.name, &msg) => continue,
                 Err(msg) => {
                     failures.push(format!("{w:08x} `{text}`: LLVM rejects it: {msg}"));
                     continue;

@@ -39,7 +39,10 @@ pub fn main(a: Args) -> Result<i32> {
             p.display().to_string(),
             std::fs::read(p).with_context(|| format!("cannot read {}", p.display()))?,
         ),
-        None => (mclsim::firmware::PATH.to_string(), mclsim::firmware::ELF.to_vec()),
+        None => (
+            mclsim::firmware::PATH.to_string(),
+            mclsim::firmware::ELF.to_vec(),
+        ),
     };
     let program = Program::parse(&bytes).with_context(|| name.clone())?;
     let config = Config {
@@ -58,7 +61,10 @@ pub fn main(a: Args) -> Result<i32> {
         machine.run(None)
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&to_json(&name, &outcome))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&to_json(&name, &outcome))?
+        );
     } else {
         print_table(&name, program.entry, &outcome);
     }
@@ -85,12 +91,7 @@ fn print_table(name: &str, entry: u32, o: &Outcome) {
     for c in &o.cores {
         println!("{:>5} {:>14} {:>14}", c.core, c.instructions, c.cycles);
     }
-    println!(
-        "{:>5} {:>14} {:>14}",
-        "all",
-        o.instructions(),
-        o.cycles()
-    );
+    println!("{:>5} {:>14} {:>14}", "all", o.instructions(), o.cycles());
     println!("{}", o.exit);
 }
 

@@ -11,7 +11,10 @@ pub const ALL_ATTRS: &str = "+m,+a,+f,+c,+zfh,+zicsr,+zifencei,+xcvalu,+xcvmem,+
 
 /// Directory of LLVM's tools in the Rust toolchain (llvm-tools component).
 pub fn llvm_bin(tool: &str) -> PathBuf {
-    let sysroot = Command::new("rustc").args(["--print", "sysroot"]).output().unwrap();
+    let sysroot = Command::new("rustc")
+        .args(["--print", "sysroot"])
+        .output()
+        .unwrap();
     let vv = String::from_utf8(Command::new("rustc").arg("-vV").output().unwrap().stdout).unwrap();
     let host = vv.lines().find_map(|l| l.strip_prefix("host: ")).unwrap();
     let root = PathBuf::from(String::from_utf8(sysroot.stdout).unwrap().trim());
@@ -45,12 +48,21 @@ pub fn assemble(name: &str, source: &str, attrs: &str) -> PathBuf {
     let elf = dir.join(format!("{name}.elf"));
     std::fs::write(&ll_path, ll).unwrap();
     let out = Command::new(llvm_bin("llc"))
-        .args(["-mtriple=riscv32", &format!("-mattr={attrs}"), "-filetype=obj", "-o"])
+        .args([
+            "-mtriple=riscv32",
+            &format!("-mattr={attrs}"),
+            "-filetype=obj",
+            "-o",
+        ])
         .arg(&obj)
         .arg(&ll_path)
         .output()
         .unwrap();
-    assert!(out.status.success(), "llc failed for {name}:\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "llc failed for {name}:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let out = Command::new(llvm_bin("rust-lld"))
         .args(["-flavor", "gnu", "-T"])
         .arg(repo().join("tests/programs/link.ld"))
@@ -59,7 +71,11 @@ pub fn assemble(name: &str, source: &str, attrs: &str) -> PathBuf {
         .arg(&elf)
         .output()
         .unwrap();
-    assert!(out.status.success(), "link failed for {name}:\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "link failed for {name}:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     elf
 }
 
@@ -72,7 +88,10 @@ pub fn assemble_file(name: &str) -> PathBuf {
 
 /// Run `mclsim` with these arguments.
 pub fn mclsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mclsim")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_mclsim"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 /// Standard output and error as one string, for assertion messages.

@@ -25,6 +25,24 @@ pub fn fsw(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
 
 const I: u32 = 0x707f;
 pub static ENCODINGS: &[Encoding] = &[
-    Encoding::new("f", "flw", I, 0x2007, o::i, " {fd}, {imm}({rs1})", Class::Load, flw),
-    Encoding::new("f", "fsw", I, 0x2027, o::s, " {fs2}, {imm}({rs1})", Class::Store, fsw),
+    Encoding::new(
+        "f",
+        "flw",
+        I,
+        0x2007,
+        o::i,
+        " {fd}, {imm}({rs1})",
+        Class::Load,
+        flw,
+    ),
+    Encoding::new(
+        "f",
+        "fsw",
+        I,
+        0x2027,
+        o::s,
+        " {fs2}, {imm}({rs1})",
+        Class::Store,
+        fsw,
+    ),
 ];

@@ -21,3 +21,8 @@ csrrs a0, 1984, zero
 fence.i
 mret
 wfi
+csrrs a0, mhpmcounter3, zero
+csrrw a0, mhpmcounter31h, a1
+csrrs a0, hpmcounter17, zero
+csrrs a0, hpmcounter4h, zero
+csrrw zero, mhpmevent9, a2
