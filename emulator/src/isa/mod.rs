@@ -19,6 +19,7 @@ pub mod f;
 pub mod fpu;
 pub mod m;
 pub mod operands;
+pub mod regs;
 pub mod rv32i;
 pub mod xcvalu;
 pub mod xcvbi;
@@ -220,6 +221,8 @@ pub struct Inst {
     pub id: u16,
     /// The instruction word (low 16 bits for a compressed instruction).
     pub raw: u32,
+    /// Registers read and written, for the timing layer's scoreboard.
+    pub regs: regs::Usage,
 }
 
 fn exec_undecoded(_: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
@@ -239,6 +242,10 @@ impl Inst {
         len: 0,
         id: u16::MAX,
         raw: 0,
+        regs: regs::Usage {
+            src: [0; 3],
+            dst: [0; 2],
+        },
     };
 
     /// The encoding row this instruction was decoded from.
@@ -276,16 +283,20 @@ pub const EXTENSIONS: &[(&str, &[Encoding])] = &[
 /// The composed encoding table.
 pub struct Registry {
     pub rows: Vec<Encoding>,
+    /// Register usage pattern of each row (same index).
+    pub patterns: Vec<regs::Pattern>,
 }
 
 /// The registry of all enabled extensions (built once).
 pub fn registry() -> &'static Registry {
     static REG: std::sync::OnceLock<Registry> = std::sync::OnceLock::new();
-    REG.get_or_init(|| Registry {
-        rows: EXTENSIONS
+    REG.get_or_init(|| {
+        let rows: Vec<Encoding> = EXTENSIONS
             .iter()
             .flat_map(|(_, e)| e.iter().copied())
-            .collect(),
+            .collect();
+        let patterns = rows.iter().map(|e| regs::Pattern::of(e, &rows)).collect();
+        Registry { rows, patterns }
     })
 }
 
@@ -327,6 +338,7 @@ pub fn decode(word: u32) -> Option<Inst> {
         len,
         id: id as u16,
         raw: word,
+        regs: reg.patterns[id].usage(&ops),
     })
 }
 
