@@ -88,8 +88,8 @@ pub fn name(n: u32) -> Option<&'static str> {
     hpm.iter().find(|(k, _)| *k == n).map(|(_, v)| v.as_str())
 }
 
-/// `mhpmcounter3..31` (and their high halves) and `mhpmevent3..31`: implemented as read-only zero
-/// until the cluster timing model provides performance counters.
+/// `mhpmcounter3..31`, their high halves, the `hpmcounter` user aliases and `mhpmevent3..31`.
+/// The counters count fixed events (see `counters`), so writes are ignored and `mhpmevent` reads 0.
 fn is_hpm(n: u32) -> bool {
     matches!(n, 0xb03..=0xb1f | 0xb83..=0xb9f | 0x323..=0x33f | 0xc03..=0xc1f | 0xc83..=0xc9f)
 }
@@ -129,6 +129,8 @@ pub fn read(h: &Hart, n: u32) -> Option<u32> {
         MIP => h.mip,
         MVENDORID | MARCHID | MIMPID => 0,
         MHARTID => h.hartid,
+        0xb03..=0xb1f | 0xc03..=0xc1f => h.counters.hpm(n & 0x1f).unwrap_or(0) as u32,
+        0xb83..=0xb9f | 0xc83..=0xc9f => (h.counters.hpm(n & 0x1f).unwrap_or(0) >> 32) as u32,
         n if is_hpm(n) => 0,
         _ => return None,
     })

@@ -6,6 +6,7 @@
 //! NaN-boxed: the upper 16 bits of a register holding a half are all ones, and a half operand that is
 //! not properly boxed reads as the canonical half NaN (unprivileged spec, section 13.2).
 
+use crate::counters::Counters;
 use crate::isa::Exception;
 
 /// `mstatus` bit positions (privileged spec, section 3.1.6).
@@ -55,6 +56,8 @@ pub struct Hart {
     pub cycle: u64,
     /// Retired-instruction counter (`minstret`/`minstreth`).
     pub instret: u64,
+    /// Performance counters, kept by the timing model (`mhpmcounter3..`).
+    pub counters: Counters,
 }
 
 impl Hart {
@@ -82,6 +85,7 @@ impl Hart {
             mcountinhibit: 0,
             cycle: 0,
             instret: 0,
+            counters: Counters::default(),
         }
     }
 

@@ -5,6 +5,7 @@
 //! [`csr`] the architectural state, [`decode_cache`] the predecoded instructions, and [`machine`] the
 //! run loop. The emulator knows nothing of MCL.
 
+pub mod counters;
 pub mod csr;
 pub mod decode_cache;
 pub mod hart;
@@ -12,6 +13,11 @@ pub mod isa;
 pub mod loader;
 pub mod machine;
 pub mod memory;
+pub mod outcome;
+pub mod timing;
+pub mod trace;
 
 pub use loader::{LoadError, Program};
-pub use machine::{Config, Exit, Machine, Outcome};
+pub use machine::{Config, Machine};
+pub use outcome::{CoreStats, Exit, Outcome};
+pub use trace::Tracer;

@@ -1,21 +1,33 @@
-//! A machine: the harts of the cluster, the shared bus and the predecoded cache, and the run loop
-//! that executes a loaded program until it asks to stop, traps with no handler, or runs out of its
-//! cycle budget.
+//! A machine: the harts of the cluster, the shared bus, the predecoded cache and the timing model,
+//! and the run loop that executes a loaded program until it asks to stop, traps with no handler,
+//! or runs out of its cycle budget.
 //!
 //! Start-up: every core starts at the ELF entry point with `mhartid = (cluster 0 << 5) | core`, as
 //! PULP cluster cores all boot at the same address and tell themselves apart by `mhartid`; programs
-//! that want one core to run park the others (for example in `wfi`).
+//! that want one core to run park the others (for example in `wfi` or an event-unit wait). On
+//! GAP9, core 8 is the cluster controller and cores 0-7 the workers.
 //!
-//! Functional mode (this module alone) counts one cycle per instruction; cores take turns in a fixed
-//! order, a quantum of instructions at a time, so runs are deterministic. A trap is delivered to
-//! `mtvec`; with `mtvec = 0` (its reset value) there is no handler and the run ends with a report.
+//! Scheduling (timing model): one deterministic scheduler always steps the awake core whose local
+//! clock is lowest, so shared resources see requests in time order; among cores at the same cycle
+//! the order rotates, which plays the round-robin arbiters. A core runs on while its clock stays
+//! below every other core's. A sleeping core costs no host time and resumes at the cycle its event
+//! arrives.
+//!
+//! Functional mode (`Config::timing = false`) skips the timing model: one cycle per instruction,
+//! cores take turns a quantum of instructions at a time, deterministic as well.
+//!
+//! A trap is delivered to `mtvec`; with `mtvec = 0` (its reset value) there is no handler and the
+//! run ends with a report.
 
+use crate::counters::Profile;
 use crate::decode_cache::DecodeCache;
 use crate::hart::Hart;
-use crate::isa::{self, cause, Exception, Next};
+use crate::isa::{self, Class, Exception, Next};
 use crate::loader::{LoadError, Program};
 use crate::memory::{Bus, Stop};
-use std::io::Write;
+use crate::outcome::{CoreStats, Exit, Outcome};
+use crate::timing::{ClusterTiming, Executed, Issued};
+use crate::trace::Tracer;
 
 /// Instructions a core runs before the next core's turn when several cores run functionally.
 const QUANTUM: u64 = 16;
@@ -29,6 +41,8 @@ pub struct Config {
     pub max_cycles: u64,
     /// Size of the RAM at 0x80000000 for RISC-V test programs (0 = none).
     pub test_ram: u32,
+    /// Run the cycle-approximate timing model (false: functional only).
+    pub timing: bool,
 }
 
 impl Default for Config {
@@ -37,96 +51,8 @@ impl Default for Config {
             cores: 1,
             max_cycles: 1_000_000_000,
             test_ram: cost_models::memory_map::TEST_RAM_SIZE,
+            timing: true,
         }
-    }
-}
-
-/// How a run ended.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Exit {
-    /// `tohost` = 1.
-    Pass,
-    /// `tohost` = (n << 1) | 1: test n failed.
-    Fail(u32),
-    /// The end-of-computation register was written with this value (0 = success).
-    Code(u32),
-    /// A trap with no handler installed.
-    Trap {
-        core: u32,
-        pc: u32,
-        cause: u32,
-        tval: u32,
-        inst: String,
-    },
-    /// The cycle budget ran out.
-    MaxCycles(u64),
-    /// Every core sleeps and nothing can wake them.
-    Deadlock { pc: Vec<u32> },
-    /// `tohost` was written with an HTIF device command, which the emulator does not support.
-    HtifCommand(u32),
-}
-
-impl Exit {
-    /// Did the program report success?
-    pub fn success(&self) -> bool {
-        matches!(self, Exit::Pass | Exit::Code(0))
-    }
-}
-
-impl std::fmt::Display for Exit {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Exit::Pass => write!(f, "PASS"),
-            Exit::Fail(n) => write!(f, "FAIL test {n}"),
-            Exit::Code(0) => write!(f, "exit 0"),
-            Exit::Code(c) => write!(f, "exit {c} (failure)"),
-            Exit::Trap {
-                core,
-                pc,
-                cause: c,
-                tval,
-                inst,
-            } => write!(
-                f,
-                "unhandled trap on core {core}: {} (mcause {c}) at pc 0x{pc:08x}, mtval 0x{tval:08x}: {inst}",
-                cause::name(*c)
-            ),
-            Exit::MaxCycles(n) => write!(f, "stopped: cycle limit of {n} reached (--max-cycles)"),
-            Exit::Deadlock { pc } => {
-                write!(f, "deadlock: every core sleeps with no event pending (pcs")?;
-                for p in pc {
-                    write!(f, " 0x{p:08x}")?;
-                }
-                write!(f, ")")
-            }
-            Exit::HtifCommand(v) => write!(f, "unsupported HTIF command 0x{v:08x} written to tohost"),
-        }
-    }
-}
-
-/// Per-core statistics of a run.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
-pub struct CoreStats {
-    pub core: u32,
-    pub instructions: u64,
-    pub cycles: u64,
-}
-
-/// The result of a run.
-#[derive(Clone, Debug)]
-pub struct Outcome {
-    pub exit: Exit,
-    pub cores: Vec<CoreStats>,
-    /// What the program wrote to the console register.
-    pub console: Vec<u8>,
-}
-
-impl Outcome {
-    pub fn instructions(&self) -> u64 {
-        self.cores.iter().map(|c| c.instructions).sum()
-    }
-    pub fn cycles(&self) -> u64 {
-        self.cores.iter().map(|c| c.cycles).max().unwrap_or(0)
     }
 }
 
@@ -136,7 +62,11 @@ pub struct Machine {
     pub bus: Bus,
     cache: DecodeCache,
     asleep: Vec<bool>,
+    timing: Option<ClusterTiming>,
+    profile: Profile,
     max_cycles: u64,
+    /// Round-robin position among cores at equal time.
+    rr: usize,
 }
 
 /// What one instruction step ended with.
@@ -159,15 +89,22 @@ impl Machine {
             bus,
             cache: DecodeCache::new(),
             asleep: vec![false; cores as usize],
+            timing: config.timing.then(|| ClusterTiming::new(cores as usize)),
+            profile: Profile::default(),
             max_cycles: config.max_cycles,
+            rr: 0,
         })
     }
 
-    /// Run to the end. With `trace`, one line per instruction is written to it.
-    pub fn run(&mut self, mut trace: Option<&mut dyn Write>) -> Outcome {
-        let exit = loop {
-            if let Some(e) = self.run_round(&mut trace) {
-                break e;
+    /// Run to the end. With a tracer, one line per instruction goes to it.
+    pub fn run(&mut self, mut trace: Option<&mut Tracer>) -> Outcome {
+        let exit = if self.timing.is_some() {
+            self.run_timed(&mut trace)
+        } else {
+            loop {
+                if let Some(e) = self.run_round(&mut trace) {
+                    break e;
+                }
             }
         };
         Outcome {
@@ -175,18 +112,26 @@ impl Machine {
             cores: self
                 .harts
                 .iter()
-                .map(|h| CoreStats {
-                    core: h.core_id(),
-                    instructions: h.instret,
-                    cycles: h.cycle,
+                .map(|h| {
+                    let mut counters = h.counters;
+                    counters.instructions = h.instret;
+                    counters.cycles = h.cycle;
+                    CoreStats {
+                        core: h.core_id(),
+                        instructions: h.instret,
+                        cycles: h.cycle,
+                        counters,
+                    }
                 })
                 .collect(),
+            regions: self.profile.rows(),
             console: std::mem::take(&mut self.bus.console),
+            timed: self.timing.is_some(),
         }
     }
 
-    /// Give every awake core one turn; `Some` when the run is over.
-    fn run_round(&mut self, trace: &mut Option<&mut dyn Write>) -> Option<Exit> {
+    /// Functional mode: give every awake core one turn; `Some` when the run is over.
+    fn run_round(&mut self, trace: &mut Option<&mut Tracer>) -> Option<Exit> {
         let single = self.harts.len() == 1;
         let mut any_awake = false;
         for c in 0..self.harts.len() {
@@ -194,11 +139,21 @@ impl Machine {
                 continue;
             }
             any_awake = true;
+            self.bus.core = c as u32;
             let quantum = if single { 4096 } else { QUANTUM };
             for _ in 0..quantum {
+                let h = &mut self.harts[c];
+                h.cycle += 1;
+                h.counters.cycles = h.cycle;
+                self.bus.now = h.cycle;
                 let step = match trace {
-                    Some(w) => self.step_traced(c, &mut **w),
-                    None => self.step(c),
+                    Some(t) => {
+                        let before = self.harts[c].clone();
+                        let s = self.step(c, None);
+                        t.instruction(&before, &self.harts[c], &mut self.bus, None);
+                        s
+                    }
+                    None => self.step(c, None),
                 };
                 match step {
                     Step::Ran => {}
@@ -214,21 +169,120 @@ impl Machine {
             }
         }
         if !any_awake {
-            return Some(Exit::Deadlock {
-                pc: self.harts.iter().map(|h| h.pc).collect(),
-            });
+            return Some(self.deadlock());
         }
         None
     }
 
-    /// Execute one instruction on core `c`.
+    fn deadlock(&self) -> Exit {
+        Exit::Deadlock {
+            pc: self.harts.iter().map(|h| h.pc).collect(),
+        }
+    }
+
+    /// Timing mode: step the lowest-clock awake core until its clock passes the next one's.
+    fn run_timed(&mut self, trace: &mut Option<&mut Tracer>) -> Exit {
+        let n = self.harts.len();
+        loop {
+            // Pick the awake core with the lowest clock (ties: rotating order), and the lowest
+            // clock among the others.
+            let mut best: Option<(u64, usize, usize)> = None;
+            let mut second = u64::MAX;
+            for k in 0..n {
+                let c = (self.rr + k) % n;
+                if self.asleep[c] {
+                    continue;
+                }
+                let t = self.core_time(c);
+                match best {
+                    Some((bt, _, _)) if t >= bt => second = second.min(t),
+                    _ => {
+                        if let Some((bt, _, _)) = best {
+                            second = second.min(bt);
+                        }
+                        best = Some((t, k, c));
+                    }
+                }
+            }
+            let Some((_, _, c)) = best else {
+                return self.deadlock();
+            };
+            self.rr = (c + 1) % n;
+            loop {
+                let step = self.step_timed(c, trace);
+                match step {
+                    Step::Ran => {}
+                    Step::Slept => {
+                        self.asleep[c] = true;
+                        break;
+                    }
+                    Step::Stopped(e) => return e,
+                }
+                let t = self.core_time(c);
+                if t > self.max_cycles {
+                    return Exit::MaxCycles(self.max_cycles);
+                }
+                if t >= second {
+                    break;
+                }
+            }
+        }
+    }
+
     #[inline(always)]
-    fn step(&mut self, c: usize) -> Step {
+    fn core_time(&self, c: usize) -> u64 {
+        self.timing.as_ref().map_or(0, |t| t.cores[c].time)
+    }
+
+    /// One instruction on core `c` with the timing model.
+    #[inline(always)]
+    fn step_timed(&mut self, c: usize, trace: &mut Option<&mut Tracer>) -> Step {
+        let timing = self.timing.as_mut().expect("timing mode");
+        let now = timing.cores[c].time;
         let h = &mut self.harts[c];
-        h.cycle += 1;
+        h.cycle = now;
+        self.bus.core = c as u32;
+        self.bus.now = now;
+        let before = trace.as_ref().map(|_| h.clone());
+        let mut ex = Executed {
+            pc: h.pc,
+            ..Executed::default()
+        };
+        let step = self.step(c, Some(&mut ex));
+        let timing = self.timing.as_mut().expect("timing mode");
+        let h = &mut self.harts[c];
+        let issued = match self.cache.get(ex.pc, &mut self.bus) {
+            Ok(inst) if ex.retired => {
+                if ex.taken {
+                    ex.misaligned_target =
+                        h.pc & 2 != 0 && self.bus.fetch(h.pc).is_ok_and(|w| w & 3 == 3);
+                }
+                Some(timing.account(c, inst, &ex, &mut h.counters))
+            }
+            _ => {
+                timing.trap(c, &mut h.counters);
+                None
+            }
+        };
+        h.cycle = timing.cores[c].time;
+        if let (Some(t), Some(b)) = (trace.as_mut(), before) {
+            t.instruction(&b, &self.harts[c], &mut self.bus, issued.map(|i| (c, i)));
+        }
+        step
+    }
+
+    /// Execute one instruction on core `c`; with `ex`, record what timing needs.
+    #[inline(always)]
+    fn step(&mut self, c: usize, ex: Option<&mut Executed>) -> Step {
+        let h = &mut self.harts[c];
         let inst = match self.cache.get(h.pc, &mut self.bus) {
             Ok(i) => i,
             Err(e) => return self.trap(c, e),
+        };
+        let divisor = if inst.class == Class::Div {
+            h.x(inst.rs2)
+        } else {
+            0
         };
         let slept = match (inst.exec)(h, inst, &mut self.bus) {
             Next::Seq => {
@@ -237,7 +291,14 @@ impl Machine {
             }
             Next::Jump(t) => {
                 h.pc = t;
-                false
+                if let Some(ex) = ex {
+                    ex.retired = true;
+                    ex.taken = true;
+                    ex.access = Some(self.bus.last_access);
+                    ex.divisor = divisor;
+                }
+                h.instret += 1;
+                return self.after_instruction(c, false);
             }
             Next::Sleep => {
                 h.pc = h.pc.wrapping_add(inst.len as u32);
@@ -245,23 +306,45 @@ impl Machine {
             }
             Next::Trap(e) => return self.trap(c, e),
         };
+        if let Some(ex) = ex {
+            ex.retired = true;
+            ex.access = Some(self.bus.last_access);
+            ex.divisor = divisor;
+        }
         h.instret += 1;
+        self.after_instruction(c, slept)
+    }
+
+    #[inline(always)]
+    fn after_instruction(&mut self, c: usize, slept: bool) -> Step {
         let step = if self.bus.attention() {
             self.attend()
         } else {
             Step::Ran
         };
+        let _ = c;
         match step {
             Step::Ran if slept => Step::Slept,
             s => s,
         }
     }
 
-    /// Handle what the bus flagged: stores into cached code, a request to stop.
+    /// Handle what the bus flagged: stores into cached code, markers, a request to stop.
     #[cold]
     fn attend(&mut self) -> Step {
         while let Some(a) = self.bus.pop_dirty_code() {
             self.cache.invalidate(a);
+        }
+        for (core, id, begin) in std::mem::take(&mut self.bus.markers) {
+            let h = &self.harts[core as usize];
+            let mut now = h.counters;
+            now.instructions = h.instret;
+            now.cycles = self.bus.now;
+            if begin {
+                self.profile.begin(core, id, &now);
+            } else {
+                self.profile.end(core, id, &now);
+            }
         }
         self.bus.clear_attention();
         match self.bus.stop {
@@ -294,40 +377,7 @@ impl Machine {
         h.take_trap(e);
         Step::Ran
     }
-
-    /// One instruction with a trace line in the style of Spike's commit log:
-    /// `core N: 0xPC (0xWORD) disassembly` followed by the registers it wrote.
-    fn step_traced(&mut self, c: usize, w: &mut dyn Write) -> Step {
-        let before = self.harts[c].clone();
-        let text = self
-            .cache
-            .get(before.pc, &mut self.bus)
-            .map(|i| (i.raw, i.len, i.disasm()));
-        let step = self.step(c);
-        let h = &self.harts[c];
-        let mut line = match text {
-            Ok((raw, 2, d)) => format!("core {c}: 0x{:08x} (0x{raw:04x}) {d}", before.pc),
-            Ok((raw, _, d)) => format!("core {c}: 0x{:08x} (0x{raw:08x}) {d}", before.pc),
-            Err(e) => format!(
-                "core {c}: 0x{:08x} trap: {}",
-                before.pc,
-                cause::name(e.cause)
-            ),
-        };
-        for r in 1..32 {
-            if h.x[r] != before.x[r] {
-                line.push_str(&format!(" x{r} 0x{:08x}", h.x[r]));
-            }
-        }
-        for r in 0..32 {
-            if h.f[r] != before.f[r] {
-                line.push_str(&format!(" f{r} 0x{:08x}", h.f[r]));
-            }
-        }
-        if h.mcause != before.mcause || h.mepc != before.mepc {
-            line.push_str(&format!(" trap mcause {} mepc 0x{:08x}", h.mcause, h.mepc));
-        }
-        let _ = writeln!(w, "{line}");
-        step
-    }
 }
+
+/// Issue information of a traced instruction: (core, issue).
+pub type TracedIssue = Option<(usize, Issued)>;

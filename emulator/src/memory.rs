@@ -27,6 +27,10 @@ pub const EOC: u32 = map::PERIPH_BASE + map::CLUSTER_CTRL;
 /// Console register (emulator-specific, in an unused slot of the cluster control block): a byte
 /// store appends that byte to the program's output.
 pub const CONSOLE: u32 = map::PERIPH_BASE + map::CLUSTER_CTRL + 0xf0;
+/// Marker registers (emulator-specific, cluster control block): a store of a region id begins
+/// (`MARKER_BEGIN`) or ends (`MARKER_END`) that region on the storing core.
+pub const MARKER_BEGIN: u32 = map::PERIPH_BASE + map::CLUSTER_CTRL + 0xf8;
+pub const MARKER_END: u32 = map::PERIPH_BASE + map::CLUSTER_CTRL + 0xfc;
 /// Cluster control registers modelled as plain storage: 0x00..0x80 (fetch enable, config, clock
 /// gate, boot addresses).
 const CTRL_WORDS: usize = 32;
@@ -89,6 +93,14 @@ pub struct Bus {
     attention: bool,
     /// Bytes the program wrote to the console register.
     pub console: Vec<u8>,
+    /// The core whose instruction is executing (set by the machine; devices have per-core views).
+    pub core: u32,
+    /// That core's local time at the start of the instruction (for timed devices).
+    pub now: u64,
+    /// The last access, (address, size), for the timing model.
+    pub last_access: (u32, u32),
+    /// Marker stores not yet handled: (core, region id, begin = true / end = false).
+    pub markers: Vec<(u32, u32, bool)>,
     ctrl: [u32; CTRL_WORDS],
     /// One bit per 4 KiB page of the address space: the page holds predecoded code.
     code_pages: Vec<u64>,
@@ -147,6 +159,10 @@ impl Bus {
             stop: None,
             attention: false,
             console: Vec::new(),
+            core: 0,
+            now: 0,
+            last_access: (0, 0),
+            markers: Vec::new(),
             ctrl: [0; CTRL_WORDS],
             code_pages: vec![0; 1 << (32 - PAGE_SHIFT - 6)],
             dirty_code: Vec::new(),
@@ -185,6 +201,7 @@ impl Bus {
     /// Load `size` (1, 2 or 4) bytes, little-endian, zero-extended.
     #[inline(always)]
     pub fn load(&mut self, addr: u32, size: u32) -> Result<u32, Fault> {
+        self.last_access = (addr, size);
         if addr & (size - 1) == 0 {
             if let Some((i, off)) = self.locate(addr) {
                 if let Kind::Ram(m) = &self.regions[i].kind {
@@ -209,12 +226,14 @@ impl Bus {
             let a = addr.wrapping_add(k);
             v |= self.load(a, 1).map_err(|_| Fault { addr: a })? << (8 * k);
         }
+        self.last_access = (addr, size);
         Ok(v)
     }
 
     /// Store the low `size` (1, 2 or 4) bytes of `val`, little-endian.
     #[inline(always)]
     pub fn store(&mut self, addr: u32, size: u32, val: u32) -> Result<(), Fault> {
+        self.last_access = (addr, size);
         if addr & (size - 1) == 0 && self.reservations.is_empty() && self.tohost != Some(addr & !3)
         {
             if let Some((i, off)) = self.locate(addr) {
@@ -383,6 +402,11 @@ impl Bus {
         }
         if addr == CONSOLE {
             self.console.push(val as u8);
+            return Ok(());
+        }
+        if (addr == MARKER_BEGIN || addr == MARKER_END) && size == 4 {
+            self.markers.push((self.core, val, addr == MARKER_BEGIN));
+            self.attention = true;
             return Ok(());
         }
         let off = addr - map::PERIPH_BASE;

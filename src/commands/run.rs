@@ -1,5 +1,5 @@
-//! `mclsim run`: load an ELF, run it on the emulator, report how it ended with per-core
-//! instruction and cycle counts.
+//! `mclsim run`: load an ELF, run it on the emulated cluster, report how it ended with per-core
+//! counters and the per-marker (region) profile.
 //!
 //! Exit status, like Spike's: 0 when the program passes (`tohost` = 1 or end-of-computation 0);
 //! the failing test number N for `FAIL test N` (capped at 255); the end-of-computation value for a
@@ -7,7 +7,8 @@
 //! 2 for bad input (unreadable or malformed ELF, bad arguments).
 
 use anyhow::{Context, Result};
-use emulator::{Config, Exit, Machine, Outcome, Program};
+use emulator::counters::{Counters, NAMES};
+use emulator::{Config, Exit, Machine, Outcome, Program, Tracer};
 use serde_json::json;
 use std::io::Write;
 use std::path::PathBuf;
@@ -28,6 +29,12 @@ pub struct Args {
     /// Print one line per executed instruction to stderr (pc, word, disassembly, registers written).
     #[arg(long)]
     trace: bool,
+    /// Print per instruction the core, issue cycle and stall cause to stderr (timing model).
+    #[arg(long, conflicts_with = "functional")]
+    trace_timing: bool,
+    /// Skip the timing model: functional execution only, one cycle per instruction.
+    #[arg(long)]
+    functional: bool,
     /// Print the result as JSON.
     #[arg(long)]
     json: bool,
@@ -49,24 +56,32 @@ pub fn main(a: Args) -> Result<i32> {
         cores: a.cores,
         max_cycles: a.max_cycles,
         test_ram: a.test_ram,
+        timing: !a.functional,
     };
     let mut machine = Machine::new(&program, &config).with_context(|| name.clone())?;
-    let outcome = if a.trace {
+    let start = std::time::Instant::now();
+    let outcome = if a.trace || a.trace_timing {
         let stderr = std::io::stderr();
         let mut w = std::io::BufWriter::new(stderr.lock());
-        let o = machine.run(Some(&mut w));
+        let mut tracer = Tracer::new(&mut w, a.trace, a.trace_timing);
+        let o = machine.run(Some(&mut tracer));
         w.flush()?;
         o
     } else {
         machine.run(None)
     };
+    let host_seconds = start.elapsed().as_secs_f64();
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&to_json(&name, &outcome))?
-        );
+        let mut v = to_json(&name, &outcome);
+        v["host_seconds"] = json!(host_seconds);
+        println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         print_table(&name, program.entry, &outcome);
+        println!(
+            "host: {:.3} s, {:.1} million emulated instructions per second",
+            host_seconds,
+            outcome.instructions() as f64 / host_seconds.max(1e-9) / 1e6
+        );
     }
     Ok(exit_status(&outcome.exit))
 }
@@ -86,13 +101,68 @@ fn print_table(name: &str, entry: u32, o: &Outcome) {
     if !console.is_empty() && !console.ends_with('\n') {
         println!();
     }
-    println!("program {name} (entry 0x{entry:08x})");
-    println!("{:>5} {:>14} {:>14}", "core", "instructions", "cycles");
-    for c in &o.cores {
-        println!("{:>5} {:>14} {:>14}", c.core, c.instructions, c.cycles);
+    let model = if o.timed {
+        "timing model, GAP9 cluster"
+    } else {
+        "functional, 1 cycle per instruction"
+    };
+    println!("program {name} (entry 0x{entry:08x}), {model}");
+    let active: Vec<_> = o.cores.iter().filter(|c| c.instructions > 0).collect();
+    print_counters(
+        "core",
+        active.iter().map(|c| (c.core.to_string(), &c.counters)),
+        o.timed,
+    );
+    if !o.regions.is_empty() {
+        println!("regions (markers):");
+        print_counters(
+            "region/core",
+            o.regions
+                .iter()
+                .map(|r| (format!("{}/{} x{}", r.id, r.core, r.count), &r.counters)),
+            o.timed,
+        );
     }
-    println!("{:>5} {:>14} {:>14}", "all", o.instructions(), o.cycles());
+    println!(
+        "all cores: {} instructions, {} cycles",
+        o.instructions(),
+        o.cycles()
+    );
     println!("{}", o.exit);
+}
+
+/// A table of counters, one row per item; the event columns only with the timing model.
+fn print_counters<'a>(what: &str, rows: impl Iterator<Item = (String, &'a Counters)>, timed: bool) {
+    let rows: Vec<_> = rows.collect();
+    let events: Vec<usize> = (0..NAMES.len())
+        .filter(|&k| timed && rows.iter().any(|(_, c)| c.events()[k] != 0))
+        .collect();
+    let mut head = format!("{what:>12} {:>12} {:>12}", "instructions", "cycles");
+    for &k in &events {
+        head.push_str(&format!(" {:>w$}", NAMES[k], w = NAMES[k].len().max(6)));
+    }
+    println!("{head}");
+    for (label, c) in rows {
+        let mut line = format!("{label:>12} {:>12} {:>12}", c.instructions, c.cycles);
+        for &k in &events {
+            line.push_str(&format!(
+                " {:>w$}",
+                c.events()[k],
+                w = NAMES[k].len().max(6)
+            ));
+        }
+        println!("{line}");
+    }
+}
+
+fn counters_json(c: &Counters) -> serde_json::Value {
+    let mut m = serde_json::Map::new();
+    m.insert("instructions".into(), json!(c.instructions));
+    m.insert("cycles".into(), json!(c.cycles));
+    for (k, v) in NAMES.iter().zip(c.events()) {
+        m.insert((*k).into(), json!(v));
+    }
+    serde_json::Value::Object(m)
 }
 
 fn to_json(name: &str, o: &Outcome) -> serde_json::Value {
@@ -122,9 +192,19 @@ fn to_json(name: &str, o: &Outcome) -> serde_json::Value {
         "message": o.exit.to_string(),
         "instructions": o.instructions(),
         "cycles": o.cycles(),
-        "cores": o.cores.iter().map(|c| json!({
-            "core": c.core, "instructions": c.instructions, "cycles": c.cycles
-        })).collect::<Vec<_>>(),
+        "model": if o.timed { "timing" } else { "functional" },
+        "cores": o.cores.iter().map(|c| {
+            let mut v = counters_json(&c.counters);
+            v["core"] = json!(c.core);
+            v
+        }).collect::<Vec<_>>(),
+        "regions": o.regions.iter().map(|r| {
+            let mut v = counters_json(&r.counters);
+            v["region"] = json!(r.id);
+            v["core"] = json!(r.core);
+            v["count"] = json!(r.count);
+            v
+        }).collect::<Vec<_>>(),
         "console": String::from_utf8_lossy(&o.console),
     })
 }

@@ -223,6 +223,8 @@ pub struct Inst {
     pub raw: u32,
     /// Registers read and written, for the timing layer's scoreboard.
     pub regs: regs::Usage,
+    /// Timing class of the row.
+    pub class: Class,
 }
 
 fn exec_undecoded(_: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
@@ -246,6 +248,7 @@ impl Inst {
             src: [0; 3],
             dst: [0; 2],
         },
+        class: Class::System,
     };
 
     /// The encoding row this instruction was decoded from.
@@ -339,6 +342,7 @@ pub fn decode(word: u32) -> Option<Inst> {
         id: id as u16,
         raw: word,
         regs: reg.patterns[id].usage(&ops),
+        class: e.class,
     })
 }
 

@@ -1,0 +1,153 @@
+//! The cluster's shared instruction cache: 4 KiB, 4-way set associative, 16-byte lines, LRU
+//! replacement, refilled from L2 (gap9-timing.md: 4 KiB shared, 4-way, 16 B lines, miss refill
+//! about 18-20 cycles). Code in L1 (TCDM) is fetched without the cache.
+//!
+//! A line being refilled for one core is usable by another only once the refill is done, so two
+//! cores missing on the same line at nearly the same time pay one refill, the second one waiting
+//! for it.
+
+/// One way of a set.
+#[derive(Clone, Copy, Debug, Default)]
+struct Way {
+    tag: u32,
+    valid: bool,
+    /// Cycle at which the line's data is present.
+    ready: u64,
+    /// Last use, for LRU.
+    used: u64,
+}
+
+/// The instruction cache.
+#[derive(Clone, Debug)]
+pub struct ICache {
+    sets: Vec<Way>,
+    ways: usize,
+    line_shift: u32,
+    set_mask: u32,
+    refill: u64,
+    tick: u64,
+}
+
+/// Result of a fetch lookup.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Lookup {
+    /// Cycle at which the instruction bytes are available (>= the request cycle).
+    pub ready: u64,
+    /// The lookup missed and started a refill.
+    pub miss: bool,
+}
+
+impl ICache {
+    pub fn new(bytes: u32, ways: u32, line: u32, refill: u64) -> ICache {
+        let sets = bytes / line / ways;
+        ICache {
+            sets: vec![Way::default(); (sets * ways) as usize],
+            ways: ways as usize,
+            line_shift: line.trailing_zeros(),
+            set_mask: sets - 1,
+            refill,
+            tick: 0,
+        }
+    }
+
+    /// Line number of an address.
+    #[inline]
+    pub fn line(&self, addr: u32) -> u32 {
+        addr >> self.line_shift
+    }
+
+    /// Fetch from line `line` at cycle `t`.
+    pub fn fetch(&mut self, line: u32, t: u64) -> Lookup {
+        self.tick += 1;
+        let set = (line & self.set_mask) as usize * self.ways;
+        let tag = line >> self.set_mask.count_ones();
+        let ways = &mut self.sets[set..set + self.ways];
+        if let Some(w) = ways.iter_mut().find(|w| w.valid && w.tag == tag) {
+            w.used = self.tick;
+            return Lookup {
+                ready: t.max(w.ready),
+                miss: false,
+            };
+        }
+        let victim = ways
+            .iter_mut()
+            .min_by_key(|w| (w.valid, w.used))
+            .expect("at least one way");
+        *victim = Way {
+            tag,
+            valid: true,
+            ready: t + self.refill,
+            used: self.tick,
+        };
+        Lookup {
+            ready: t + self.refill,
+            miss: true,
+        }
+    }
+
+    /// Drop every line (the icache-control flush register).
+    pub fn flush(&mut self) {
+        self.sets.iter_mut().for_each(|w| w.valid = false);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hit_miss_and_lru() {
+        let mut c = ICache::new(4096, 4, 16, 19);
+        let l = c.line(0x1c01_0000);
+        assert_eq!(
+            c.fetch(l, 100),
+            Lookup {
+                ready: 119,
+                miss: true
+            }
+        );
+        // Another core asking before the refill completes waits for it.
+        assert_eq!(
+            c.fetch(l, 105),
+            Lookup {
+                ready: 119,
+                miss: false
+            }
+        );
+        assert_eq!(
+            c.fetch(l, 200),
+            Lookup {
+                ready: 200,
+                miss: false
+            }
+        );
+        // Five lines mapping to the same set (64 sets): the least recently used is evicted.
+        let same_set: Vec<u32> = (0..5).map(|k| l + 64 * k).collect();
+        for (k, &x) in same_set.iter().enumerate().skip(1) {
+            assert!(c.fetch(x, 300 + k as u64).miss);
+        }
+        assert!(c.fetch(l, 500).miss, "the first line was the LRU victim");
+    }
+
+    #[test]
+    fn loop_larger_than_cache_always_misses() {
+        let mut c = ICache::new(4096, 4, 16, 19);
+        // 8 KiB of straight-line code, twice: every line misses both times (LRU thrashing).
+        let mut misses = 0;
+        for _ in 0..2 {
+            for line in 0..512 {
+                misses += c.fetch(line, 0).miss as u32;
+            }
+        }
+        assert_eq!(misses, 1024);
+        // 2 KiB loop: misses only the first time.
+        let mut c = ICache::new(4096, 4, 16, 19);
+        let mut misses = 0;
+        for _ in 0..3 {
+            for line in 0..128 {
+                misses += c.fetch(line, 0).miss as u32;
+            }
+        }
+        assert_eq!(misses, 128);
+    }
+}

@@ -1,0 +1,389 @@
+//! The cycle-approximate timing model of the cluster, a layer on top of the functional executor.
+//!
+//! After an instruction has executed, [`ClusterTiming::account`] turns what it did (its timing
+//! class, the registers it read and wrote, the memory it touched, whether it branched) into
+//! cycles on its core's local clock, with parameters from `cost_models` only:
+//!
+//! * **Issue.** A per-register scoreboard holds the cycle each register's value is ready; an
+//!   instruction issues at `max(earliest issue, ready time of its sources)` (gap9-timing.md,
+//!   "Timing model used by GVSoC"). The wait is counted by what produced the late source: a load
+//!   (load-use stall), a multiply/divide, or an FPU operation.
+//! * **Fetch.** Code in L2 goes through the shared instruction cache ([`icache`]); a miss stalls the
+//!   core until the line is refilled.
+//! * **Per class.** ALU 1 cycle; `mul` result one cycle later; `mulh*` 5 cycles blocking; `div`/`rem`
+//!   `3 + clz(divisor)` blocking; taken branch 3, jumps 2, +1 to a misaligned 32-bit target, `jalr`
+//!   +1 on its register written by the previous instruction; CSR 4 or 1 cycles
+//!   (`cost_models::pipeline`).
+//! * **Memory.** An access to a memory of latency L is granted by its bank (TCDM: 16 word-
+//!   interleaved banks; L2: 4 banks behind one cluster port), then its data is ready L + 1 cycles
+//!   after the grant and the core may issue again `max(1, L - 1)` cycles after it (a load-use bubble
+//!   of 1 for the TCDM; one independent instruction hides part of a longer latency). A misaligned
+//!   access that crosses a word is two accesses.
+//! * **Shared units.** Core i uses FPU instance i % 4 (one issue per cycle each, result one stage
+//!   later); fp divide and square root go to the single cluster unit, busy 14 (fp32) or 10 (fp16)
+//!   cycles per operation. Waiting for a busy unit is FPU contention.
+//!
+//! Requests reach the shared resources in time order because the machine always steps the core
+//! whose local clock is lowest, so contention comes out of the model, not from a factor.
+
+pub mod banks;
+pub mod icache;
+
+use crate::counters::Counters;
+use crate::csr;
+use crate::isa::{Class, Inst};
+use banks::{tcdm_bank, Banks};
+use cost_models::{cluster as cl, memory_map as map, pipeline as pl};
+use icache::ICache;
+
+/// What produced a register's value, for stall attribution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Producer {
+    Alu,
+    Load,
+    MulDiv,
+    Fpu,
+}
+
+/// Timing state of one core.
+#[derive(Clone, Debug)]
+pub struct CoreTiming {
+    /// Local clock: the earliest cycle the next instruction may issue.
+    pub time: u64,
+    ready: [u64; 64],
+    producer: [Producer; 64],
+    prev_dst: [u8; 2],
+    fetch_line: u32,
+}
+
+impl CoreTiming {
+    fn new() -> CoreTiming {
+        CoreTiming {
+            time: 0,
+            ready: [0; 64],
+            producer: [Producer::Alu; 64],
+            prev_dst: [0; 2],
+            fetch_line: u32::MAX,
+        }
+    }
+}
+
+/// What the executor did, as far as timing needs it.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Executed {
+    /// Address of the instruction.
+    pub pc: u32,
+    /// The instruction retired (false: it trapped).
+    pub retired: bool,
+    /// Control left the sequential path (taken branch, jump, mret, trap).
+    pub taken: bool,
+    /// The new pc is a 32-bit instruction at an address that is 2 mod 4.
+    pub misaligned_target: bool,
+    /// The memory access (address, size) of a load, store or atomic.
+    pub access: Option<(u32, u32)>,
+    /// The divisor of a `div`/`rem` (the value of `rs2` before execution).
+    pub divisor: u32,
+}
+
+/// When an instruction issued, for timing traces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Issued {
+    /// Issue cycle.
+    pub issue: u64,
+    /// Cycles between the earliest possible issue and the issue (fetch and operand waits).
+    pub stall: u64,
+    /// What the instruction waited for ("" if nothing).
+    pub cause: &'static str,
+    /// The earliest issue of the next instruction (after blocking units, memory, jumps).
+    pub next: u64,
+}
+
+/// Where an address lives, for its latency and banks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Target {
+    Tcdm,
+    L2,
+    Periph,
+    TestRam,
+}
+
+fn target(addr: u32) -> Target {
+    let off = |base: u32, size: u32| addr.wrapping_sub(base) < size;
+    if off(map::L1_BASE, map::L1_SIZE) {
+        Target::Tcdm
+    } else if off(map::L2_BASE, map::L2_SIZE) {
+        Target::L2
+    } else if off(map::PERIPH_BASE, map::PERIPH_SIZE) {
+        Target::Periph
+    } else {
+        Target::TestRam
+    }
+}
+
+/// Cluster-wide timing state: the cores' clocks and scoreboards and the shared resources.
+#[derive(Clone, Debug)]
+pub struct ClusterTiming {
+    pub cores: Vec<CoreTiming>,
+    tcdm: Banks,
+    l2_banks: Banks,
+    l2_port: Banks,
+    fpu: Banks,
+    fdiv: Banks,
+    pub icache: ICache,
+}
+
+impl ClusterTiming {
+    pub fn new(cores: usize) -> ClusterTiming {
+        ClusterTiming {
+            cores: (0..cores).map(|_| CoreTiming::new()).collect(),
+            tcdm: Banks::new(map::L1_BANKS as usize, cl::TCDM_BANK_BUSY),
+            l2_banks: Banks::new(cl::L2_BANKS as usize, 1),
+            l2_port: Banks::new(1, 1),
+            fpu: Banks::new(cl::FPU_INSTANCES as usize, cl::FPU_OCCUPANCY),
+            fdiv: Banks::new(1, 0),
+            icache: ICache::new(
+                cl::ICACHE_BYTES,
+                cl::ICACHE_WAYS,
+                cl::ICACHE_LINE,
+                cl::ICACHE_REFILL,
+            ),
+        }
+    }
+
+    /// Grant one access to `addr` requested at cycle `t`: (grant cycle, latency).
+    fn access(&mut self, addr: u32, t: u64, k: &mut Counters) -> (u64, u64) {
+        match target(addr) {
+            Target::Tcdm => {
+                let g = self.tcdm.request(tcdm_bank(addr, map::L1_BANKS), t);
+                k.tcdm_contention += g - t;
+                (g, cl::TCDM_LATENCY)
+            }
+            Target::L2 => {
+                let p = self.l2_port.request(0, t);
+                let g = self
+                    .l2_banks
+                    .request(((addr >> 2) % cl::L2_BANKS) as usize, p);
+                (g, cl::L2_LATENCY)
+            }
+            Target::Periph => (t, cl::PERIPH_LATENCY),
+            Target::TestRam => (t, cl::TEST_RAM_LATENCY),
+        }
+    }
+
+    /// Account one executed instruction on core `c`; updates its clock and `counters` and says
+    /// when it issued and why it waited (for timing traces).
+    pub fn account(&mut self, c: usize, inst: &Inst, ex: &Executed, k: &mut Counters) -> Issued {
+        let start = self.cores[c].time;
+        let t = self.fetch(c, ex.pc, inst.len, start, k);
+        let core = &self.cores[c];
+        // Operands.
+        let mut issue = t;
+        let mut late = Producer::Alu;
+        for &s in &inst.regs.src {
+            let r = core.ready[s as usize];
+            if s != 0 && r > issue {
+                issue = r;
+                late = core.producer[s as usize];
+            }
+        }
+        let wait = issue - t;
+        match late {
+            Producer::Load => k.load_stall += wait,
+            Producer::MulDiv => k.muldiv_stall += wait,
+            Producer::Fpu => k.fpu_stall += wait,
+            Producer::Alu => {}
+        }
+        let jump = |pen: u64, k: &mut Counters| {
+            let pen = pen
+                + if ex.misaligned_target {
+                    pl::MISALIGNED_TARGET
+                } else {
+                    0
+                };
+            k.jump_stall += pen - 1;
+            issue + pen
+        };
+        // (next issue, result ready, producer)
+        let (next, result, producer, second) = match inst.class {
+            Class::Alu | Class::System => {
+                let next = if ex.taken {
+                    jump(pl::JUMP, k)
+                } else {
+                    issue + pl::ALU
+                };
+                (next, issue + pl::ALU, Producer::Alu, 0)
+            }
+            Class::Mul => (issue + 1, issue + 1 + pl::MUL_LATENCY, Producer::MulDiv, 0),
+            Class::MulH => {
+                k.muldiv_stall += pl::MULH - 1;
+                (issue + pl::MULH, issue + pl::MULH, Producer::MulDiv, 0)
+            }
+            Class::Div => {
+                let n = pl::DIV_BASE + ex.divisor.leading_zeros() as u64;
+                k.muldiv_stall += n - 1;
+                (issue + n, issue + n, Producer::MulDiv, 0)
+            }
+            Class::Csr => {
+                let n = if csr_is_slow(inst.imm as u32 & 0xfff) {
+                    pl::CSR_SLOW
+                } else {
+                    pl::CSR_FAST
+                };
+                (issue + n, issue + n, Producer::Alu, 0)
+            }
+            Class::Branch => {
+                k.branches += 1;
+                if ex.taken {
+                    k.taken_branches += 1;
+                    (jump(pl::BRANCH_TAKEN, k), issue + 1, Producer::Alu, 0)
+                } else {
+                    (issue + pl::BRANCH_NOT_TAKEN, issue + 1, Producer::Alu, 0)
+                }
+            }
+            Class::Jal => (jump(pl::JUMP, k), issue + 1, Producer::Alu, 0),
+            Class::Jalr => {
+                let dep = core.prev_dst.contains(&inst.rs1) && inst.rs1 != 0;
+                let extra = if dep { pl::JALR_DEPENDENCY } else { 0 };
+                (jump(pl::JUMP + extra, k), issue + 1, Producer::Alu, 0)
+            }
+            Class::Load | Class::Store | Class::Amo | Class::EventLoad => {
+                let (addr, size) = ex.access.unwrap_or((0, 4));
+                if inst.class == Class::Store {
+                    k.stores += 1;
+                } else {
+                    k.loads += 1;
+                }
+                // Word accesses: one, a second when a misaligned access crosses a word, and the
+                // write of an atomic read-modify-write.
+                let mut words = [addr & !3; 3];
+                let mut n = 1;
+                if (addr & 3) + size > 4 {
+                    words[n] = (addr + size - 1) & !3;
+                    n += 1;
+                }
+                if inst.class == Class::Amo {
+                    n += 1;
+                }
+                let mut at = issue;
+                let mut ready = issue;
+                for &w in &words[..n] {
+                    let (g, lat) = self.access(w, at, k);
+                    let resume = g + 1.max(lat.saturating_sub(1));
+                    if target(w) == Target::L2 {
+                        k.l2_wait += resume - at - 1;
+                    }
+                    if target(w) == Target::Periph {
+                        k.periph_stall += resume - at - 1;
+                    }
+                    ready = g + lat + pl::LOAD_USE;
+                    at = resume;
+                }
+                (at, ready, Producer::Load, issue + 1)
+            }
+            Class::Fpu => {
+                let unit = c % cl::FPU_INSTANCES as usize;
+                let start = self.fpu.request(unit, issue);
+                k.fpu_contention += start - issue;
+                (start + 1, start + 1 + cl::FPU_LATENCY, Producer::Fpu, 0)
+            }
+            Class::FDivSqrt | Class::FDivSqrtH => {
+                let lat = if inst.class == Class::FDivSqrt {
+                    cl::FDIV_F32
+                } else {
+                    cl::FDIV_F16
+                };
+                let start = self.fdiv.request_for(0, issue, lat);
+                k.fpu_contention += start - issue;
+                (start + 1, start + lat, Producer::Fpu, 0)
+            }
+        };
+        let core = &mut self.cores[c];
+        let [d0, d1] = inst.regs.dst;
+        if d0 != 0 {
+            core.ready[d0 as usize] = result;
+            core.producer[d0 as usize] = producer;
+        }
+        if d1 != 0 {
+            // The address write-back of a post-increment access comes from the ALU.
+            core.ready[d1 as usize] = second.max(issue + 1);
+            core.producer[d1 as usize] = Producer::Alu;
+        }
+        core.prev_dst = inst.regs.dst;
+        core.time = next;
+        k.cycles = next;
+        k.instructions += 1;
+        let cause = if t > start {
+            "icache"
+        } else {
+            match (wait > 0, late) {
+                (false, _) => "",
+                (true, Producer::Load) => "load-use",
+                (true, Producer::MulDiv) => "mul/div",
+                (true, Producer::Fpu) => "fpu-dep",
+                (true, Producer::Alu) => "dep",
+            }
+        };
+        Issued {
+            issue,
+            stall: issue - start,
+            cause,
+            next,
+        }
+    }
+
+    /// Instruction fetch at cycle `t`: code in L2 goes through the instruction cache. Returns
+    /// the cycle the instruction is available.
+    fn fetch(&mut self, c: usize, pc: u32, len: u8, mut t: u64, k: &mut Counters) -> u64 {
+        if target(pc) != Target::L2 {
+            return t;
+        }
+        for a in [pc, pc + len as u32 - 1] {
+            let line = self.icache.line(a);
+            if line == self.cores[c].fetch_line {
+                continue;
+            }
+            let l = self.icache.fetch(line, t);
+            if l.miss {
+                k.icache_misses += 1;
+            }
+            k.icache_stall += l.ready - t;
+            t = l.ready;
+            self.cores[c].fetch_line = line;
+        }
+        t
+    }
+
+    /// Core `c` sleeps from its current time until `wake`: its clock jumps there.
+    pub fn sleep_until(&mut self, c: usize, wake: u64, k: &mut Counters) {
+        let core = &mut self.cores[c];
+        if wake > core.time {
+            k.sleep += wake - core.time;
+            core.time = wake;
+            k.cycles = wake;
+        }
+        // The fetch stream restarts after a sleep.
+        core.fetch_line = u32::MAX;
+    }
+
+    /// A trap redirects the fetch: it costs a jump (EST: as a taken jump to `mtvec`).
+    pub fn trap(&mut self, c: usize, k: &mut Counters) {
+        let core = &mut self.cores[c];
+        core.time += pl::JUMP;
+        k.cycles = core.time;
+    }
+}
+
+/// CSRs whose access costs 4 cycles: `mstatus`, the counters and the performance counters
+/// (gap9-timing.md, RTL manual); all others cost 1.
+fn csr_is_slow(n: u32) -> bool {
+    matches!(n, csr::MSTATUS | 0xb00..=0xb9f | 0xc00..=0xc9f | 0x320..=0x33f)
+}
+
+impl Banks {
+    /// Request bank `b` at cycle `t`, holding it for `busy` cycles.
+    pub fn request_for(&mut self, b: usize, t: u64, busy: u64) -> u64 {
+        let g = self.request(b, t);
+        self.hold(b, g + busy);
+        g
+    }
+}
