@@ -7,6 +7,9 @@ mod common;
 use common::{assemble, assemble_file, mclsim, text};
 
 const BASE_ATTRS: &str = "+m,+a,+f,+zfh,+zicsr,+zifencei";
+/// Every extension but C, for the CORE-V programs: they must run where C is not implemented.
+const XCV_ATTRS: &str =
+    "+m,+a,+f,+zfh,+zicsr,+zifencei,+xcvalu,+xcvmem,+xcvsimd,+xcvelw,+xcvmac,+xcvbi,+xcvbitmanip";
 
 fn run_passes(elf: &std::path::Path) {
     let out = mclsim(&["run", elf.to_str().unwrap()]);
@@ -19,12 +22,24 @@ fn check(name: &str) {
     run_passes(&assemble_file(name));
 }
 
-fn check_without_c(name: &str) {
+/// Assemble tests/programs/NAME.s without the C extension (`attrs` must not hold `+c`).
+fn check_without_c_attrs(name: &str, attrs: &str) {
     let src = std::fs::read_to_string(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/programs/{name}.s")),
     )
     .unwrap();
-    run_passes(&assemble(&format!("{name}_noc"), &src, BASE_ATTRS));
+    run_passes(&assemble(&format!("{name}_noc"), &src, attrs));
+}
+
+fn check_without_c(name: &str) {
+    check_without_c_attrs(name, BASE_ATTRS);
+}
+
+/// A CORE-V program: first without C (runs on every branch with the scalar CORE-V extensions),
+/// then with every extension including C (needs the C extension in the emulator).
+fn check_xcv(name: &str) {
+    check_without_c_attrs(name, XCV_ATTRS);
+    check(name);
 }
 
 #[test]
@@ -49,6 +64,36 @@ fn a() {
 fn zicsr_and_traps() {
     check_without_c("zicsr");
     check("zicsr");
+}
+
+#[test]
+fn xcvmem() {
+    check_xcv("xcvmem");
+}
+
+#[test]
+fn xcvalu() {
+    check_xcv("xcvalu");
+}
+
+#[test]
+fn xcvbi() {
+    check_xcv("xcvbi");
+}
+
+#[test]
+fn xcvmac() {
+    check_xcv("xcvmac");
+}
+
+#[test]
+fn xcvbitmanip() {
+    check_xcv("xcvbitmanip");
+}
+
+#[test]
+fn xcvelw() {
+    check_xcv("xcvelw");
 }
 
 /// A failing check reports its test number in the message and the exit status.
@@ -84,7 +129,11 @@ fn unhandled_trap_is_reported() {
 /// A runaway program stops at --max-cycles with a clear message.
 #[test]
 fn runaway_program_hits_cycle_limit() {
-    let elf = assemble("spin", "RVTEST_CODE_BEGIN\n1: j 1b\nRVTEST_CODE_END\nRVTEST_DATA_BEGIN\n", BASE_ATTRS);
+    let elf = assemble(
+        "spin",
+        "RVTEST_CODE_BEGIN\n1: j 1b\nRVTEST_CODE_END\nRVTEST_DATA_BEGIN\n",
+        BASE_ATTRS,
+    );
     let out = mclsim(&["run", elf.to_str().unwrap(), "--max-cycles", "10000"]);
     let t = text(&out);
     assert_eq!(out.status.code(), Some(1), "{t}");
@@ -102,8 +151,14 @@ fn trace_lines() {
     let out = mclsim(&["run", elf.to_str().unwrap(), "--trace"]);
     let err = String::from_utf8_lossy(&out.stderr);
     let lines: Vec<&str> = err.lines().collect();
-    assert!(lines[0].starts_with("core 0: 0x80000000 (0x00000193) addi gp, zero, 0"), "{err}");
-    assert!(lines[1].contains("addi a0, zero, 42 x10 0x0000002a"), "{err}");
+    assert!(
+        lines[0].starts_with("core 0: 0x80000000 (0x00000193) addi gp, zero, 0"),
+        "{err}"
+    );
+    assert!(
+        lines[1].contains("addi a0, zero, 42 x10 0x0000002a"),
+        "{err}"
+    );
     let json = mclsim(&["run", elf.to_str().unwrap(), "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
     assert_eq!(v["status"], "pass");
