@@ -96,6 +96,21 @@ fn xcvelw() {
     check_xcv("xcvelw");
 }
 
+/// The CORE-V programs really compare: xcvmac.s with one expected value broken (macsN test 47,
+/// (-12 + 2) >>> 2 = -3, changed to -2) fails with that test's number.
+#[test]
+fn xcv_program_with_a_wrong_value_fails() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/programs/xcvmac.s");
+    let src = std::fs::read_to_string(path).unwrap();
+    let good = "TEST_RRDI 47, cv.macsn, 0xfffffffd,";
+    assert!(src.contains(good));
+    let bad = src.replace(good, "TEST_RRDI 47, cv.macsn, 0xfffffffe,");
+    let elf = assemble("xcvmac_broken", &bad, XCV_ATTRS);
+    let out = mclsim(&["run", elf.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(47), "{}", text(&out));
+    assert!(text(&out).contains("FAIL test 47"), "{}", text(&out));
+}
+
 /// A failing check reports its test number in the message and the exit status.
 #[test]
 fn failure_reports_test_number() {
