@@ -273,36 +273,59 @@ RVTEST_CODE_BEGIN
     srli t2, t2, 16
     CHECK_REG 81, t1, t2
     CHECK_ADDR 82, a1, dst, 94
+    # One register as data, base and increment: Mem[dst + 96] = dst + 96; a1 = 2 * (dst + 96).
+    la a1, dst
+    addi a1, a1, 96
+    mv s1, a1
+    cv.sw a1, (a1), a1
+    lw t1, 0(s1)
+    CHECK_REG 83, t1, s1
+    add t2, s1, s1
+    CHECK_REG 84, a1, t2
+    # One register as destination, base and increment: the loaded data is kept.
+    la a0, src
+    addi a0, a0, 4
+    cv.lw a0, (a0), a0
+    CHECK 85, a0, 0x92347001
+    # The same with the immediate form and a store of the base (cv.sh with Imm).
+    la a1, dst
+    addi a1, a1, 100
+    mv s1, a1
+    cv.sh a1, (a1), -2
+    lhu t1, 0(s1)
+    slli t2, s1, 16
+    srli t2, t2, 16
+    CHECK_REG 86, t1, t2
 
     # ---- A faulting access traps (load access fault 5, store access fault 7, mtval = the
     # address) and writes neither rD nor rs1 (traps are precise). 0x20000000 is unmapped.
     li a1, 0x20000000
     li a0, 0x1234
     cv.lw a0, (a1), 4
-    CHECK 83, s2, 5
-    CHECK 84, s3, 0x20000000
-    CHECK 85, a1, 0x20000000
-    CHECK 86, a0, 0x1234
+    CHECK 87, s2, 5
+    CHECK 88, s3, 0x20000000
+    CHECK 89, a1, 0x20000000
+    CHECK 90, a0, 0x1234
     li a2, 8
     li s2, 0
     cv.lbu a0, (a1), a2
-    CHECK 87, s2, 5
-    CHECK 88, a1, 0x20000000
+    CHECK 91, s2, 5
+    CHECK 92, a1, 0x20000000
     cv.lhu a0, a2(a1)
-    CHECK 89, s3, 0x20000008
-    CHECK 90, a0, 0x1234
+    CHECK 93, s3, 0x20000008
+    CHECK 94, a0, 0x1234
     cv.sw a0, (a1), 4
-    CHECK 91, s2, 7
-    CHECK 92, s3, 0x20000000
-    CHECK 93, a1, 0x20000000
+    CHECK 95, s2, 7
+    CHECK 96, s3, 0x20000000
+    CHECK 97, a1, 0x20000000
     li s2, 0
     cv.sh a0, (a1), a2
-    CHECK 94, s2, 7
-    CHECK 95, a1, 0x20000000
+    CHECK 98, s2, 7
+    CHECK 99, a1, 0x20000000
     li s2, 0
     cv.sb a0, a2(a1)
-    CHECK 96, s2, 7
-    CHECK 97, s3, 0x20000008
+    CHECK 100, s2, 7
+    CHECK 101, s3, 0x20000008
     RVTEST_PASS
 
     .align 2
