@@ -7,6 +7,9 @@ mod common;
 use common::{assemble, assemble_file, mclsim, text};
 
 const BASE_ATTRS: &str = "+m,+a,+f,+zfh,+zicsr,+zifencei";
+/// Every extension but C, for the CORE-V programs: they must run where C is not implemented.
+const XCV_ATTRS: &str =
+    "+m,+a,+f,+zfh,+zicsr,+zifencei,+xcvalu,+xcvmem,+xcvsimd,+xcvelw,+xcvmac,+xcvbi,+xcvbitmanip";
 
 fn run_passes(elf: &std::path::Path) {
     let out = mclsim(&["run", elf.to_str().unwrap()]);
@@ -19,12 +22,24 @@ fn check(name: &str) {
     run_passes(&assemble_file(name));
 }
 
-fn check_without_c(name: &str) {
+/// Assemble tests/programs/NAME.s without the C extension (`attrs` must not hold `+c`).
+fn check_without_c_attrs(name: &str, attrs: &str) {
     let src = std::fs::read_to_string(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/programs/{name}.s")),
     )
     .unwrap();
-    run_passes(&assemble(&format!("{name}_noc"), &src, BASE_ATTRS));
+    run_passes(&assemble(&format!("{name}_noc"), &src, attrs));
+}
+
+fn check_without_c(name: &str) {
+    check_without_c_attrs(name, BASE_ATTRS);
+}
+
+/// A CORE-V program: first without C (runs on every branch with the scalar CORE-V extensions),
+/// then with every extension including C (needs the C extension in the emulator).
+fn check_xcv(name: &str) {
+    check_without_c_attrs(name, XCV_ATTRS);
+    check(name);
 }
 
 #[test]
@@ -49,6 +64,51 @@ fn a() {
 fn zicsr_and_traps() {
     check_without_c("zicsr");
     check("zicsr");
+}
+
+#[test]
+fn xcvmem() {
+    check_xcv("xcvmem");
+}
+
+#[test]
+fn xcvalu() {
+    check_xcv("xcvalu");
+}
+
+#[test]
+fn xcvbi() {
+    check_xcv("xcvbi");
+}
+
+#[test]
+fn xcvmac() {
+    check_xcv("xcvmac");
+}
+
+#[test]
+fn xcvbitmanip() {
+    check_xcv("xcvbitmanip");
+}
+
+#[test]
+fn xcvelw() {
+    check_xcv("xcvelw");
+}
+
+/// The CORE-V programs really compare: xcvmac.s with one expected value broken (macsN test 47,
+/// (-12 + 2) >>> 2 = -3, changed to -2) fails with that test's number.
+#[test]
+fn xcv_program_with_a_wrong_value_fails() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/programs/xcvmac.s");
+    let src = std::fs::read_to_string(path).unwrap();
+    let good = "TEST_RRDI 47, cv.macsn, 0xfffffffd,";
+    assert!(src.contains(good));
+    let bad = src.replace(good, "TEST_RRDI 47, cv.macsn, 0xfffffffe,");
+    let elf = assemble("xcvmac_broken", &bad, XCV_ATTRS);
+    let out = mclsim(&["run", elf.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(47), "{}", text(&out));
+    assert!(text(&out).contains("FAIL test 47"), "{}", text(&out));
 }
 
 /// A failing check reports its test number in the message and the exit status.
