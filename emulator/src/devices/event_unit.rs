@@ -1,0 +1,386 @@
+//! The cluster event unit (PULP class), as each core sees it through its own view at
+//! 0x10204000 (pulp-cluster-map.md, "Event unit"). Register offsets in that view:
+//!
+//! | offset | register |
+//! |---|---|
+//! | 0x00 | event mask (read/write) |
+//! | 0x04 | event mask AND-NOT: a write clears those mask bits |
+//! | 0x08 | event mask OR: a write sets those mask bits |
+//! | 0x0C / 0x10 / 0x14 | interrupt mask, the same three forms (stored; no interrupts are raised) |
+//! | 0x1C | event buffer: the events that have arrived (read) |
+//! | 0x28 | event buffer clear: a write clears those bits |
+//! | 0x38 | wait: a load sleeps the core until `buffer & mask != 0`, returns `buffer & mask` |
+//! | 0x3C | wait and clear: the same, then clears the returned bits |
+//! | 0x80 | dispatch FIFO: a store pushes a value to every core of the team; a load pops this core's next value, sleeping while there is none |
+//! | 0x84 | dispatch team configuration (core mask) |
+//! | 0xC0 + 4 n | hardware mutex n (0..7): a load takes it (sleeping while taken) and returns 0, a store releases it |
+//! | 0x100 + 4 e | trigger software event e (0..7): a store of a core mask sends event e to those cores |
+//! | 0x200 + 0x20 n | barrier n (0..7): +0x00 participants mask, +0x04 status (arrived cores), +0x0C target mask, +0x10 trigger (store), +0x18 trigger and wait (load), +0x1C trigger, wait and clear (load) |
+//!
+//! Events: 8 DMA, 16 barrier, 17 mutex, 18 dispatch; 0-7 software events.
+//!
+//! Timing (gap9-timing.md): every event carries the cycle it arrives at a core. A wait whose event
+//! has already arrived returns at once; otherwise the core sleeps and resumes `EU_WAKEUP` cycles
+//! after the event arrives, and not before `EU_SLEEP_REQUEST` cycles after its wait began. When the
+//! last participant reaches a barrier at cycle t, event 16 arrives at the target cores at
+//! `t + BARRIER - EU_WAKEUP`, so every participant runs again at `t + BARRIER` whatever the team
+//! size. Dispatch values, software events and mutex hand-overs arrive one peripheral access
+//! (`PERIPH_LATENCY`) after the store that causes them.
+//!
+//! The device does not own the cores' clocks: it answers each access from the accessing core's
+//! local time, and reports the cores to wake (with the cycle and the loaded value) to the machine.
+
+use cost_models::cluster as cl;
+
+/// Event numbers (pulp-cluster-map.md).
+pub const EVT_DMA: u32 = 8;
+pub const EVT_BARRIER: u32 = 16;
+pub const EVT_MUTEX: u32 = 17;
+pub const EVT_DISPATCH: u32 = 18;
+
+const BARRIERS: usize = 8;
+const MUTEXES: usize = 8;
+const NEVER: u64 = u64::MAX;
+
+/// A core to wake: at cycle `at`, with `value` as the result of the load that slept.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Wake {
+    pub core: u32,
+    pub at: u64,
+    pub value: u32,
+}
+
+/// What a sleeping core waits for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Waiting {
+    /// `buffer & mask != 0` (wait registers, barriers, `wfi`); `clear` clears the returned bits.
+    Event { clear: bool, since: u64 },
+    Dispatch { since: u64 },
+    Mutex { id: usize, since: u64 },
+}
+
+#[derive(Clone, Debug)]
+struct CoreState {
+    mask: u32,
+    irq_mask: u32,
+    /// Arrival cycle of each pending event bit (NEVER = not pending).
+    arrival: [u64; 32],
+    fifo: std::collections::VecDeque<(u32, u64)>,
+    waiting: Option<Waiting>,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Barrier {
+    participants: u32,
+    status: u32,
+    target: u32,
+}
+
+/// Result of an access.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Access {
+    /// The load completes with this value (stores: 0).
+    Done(u32),
+    /// The core sleeps; it is woken later through [`EventUnit::take_wakes`].
+    Sleep,
+    /// No register at this offset.
+    Fault,
+}
+
+/// The event unit of a cluster.
+#[derive(Clone, Debug)]
+pub struct EventUnit {
+    cores: Vec<CoreState>,
+    team: u32,
+    barriers: [Barrier; BARRIERS],
+    mutex_owner: [Option<u32>; MUTEXES],
+    mutex_waiters: [Vec<u32>; MUTEXES],
+    wakes: Vec<Wake>,
+    /// Cycle-stamped log of what happened, when enabled (tests).
+    pub log: Option<Vec<String>>,
+}
+
+impl EventUnit {
+    pub fn new(cores: usize) -> EventUnit {
+        EventUnit {
+            cores: (0..cores)
+                .map(|_| CoreState {
+                    mask: 0,
+                    irq_mask: 0,
+                    arrival: [NEVER; 32],
+                    fifo: Default::default(),
+                    waiting: None,
+                })
+                .collect(),
+            team: 0,
+            barriers: [Barrier::default(); BARRIERS],
+            mutex_owner: [None; MUTEXES],
+            mutex_waiters: Default::default(),
+            wakes: Vec::new(),
+            log: None,
+        }
+    }
+
+    fn note(&mut self, t: u64, core: u32, what: impl FnOnce() -> String) {
+        if let Some(log) = &mut self.log {
+            log.push(format!("[{t}] core {core} {}", what()));
+        }
+    }
+
+    /// Cores to wake since the last call.
+    pub fn take_wakes(&mut self) -> Vec<Wake> {
+        std::mem::take(&mut self.wakes)
+    }
+
+    /// Are there cores to wake?
+    pub fn has_wakes(&self) -> bool {
+        !self.wakes.is_empty()
+    }
+
+    /// Events that have arrived at `core` by cycle `now`.
+    fn buffer(&self, core: usize, now: u64) -> u32 {
+        let a = &self.cores[core].arrival;
+        (0..32).filter(|&b| a[b] <= now).fold(0, |m, b| m | 1 << b)
+    }
+
+    /// Send event `e` to the cores of `cores` (mask), arriving at cycle `at`.
+    pub fn post(&mut self, cores: u32, e: u32, at: u64) {
+        for c in 0..self.cores.len() {
+            if cores & (1 << c) == 0 {
+                continue;
+            }
+            let slot = &mut self.cores[c].arrival[e as usize];
+            *slot = (*slot).min(at);
+            self.note(at, c as u32, || format!("event {e}"));
+            self.check_event_wait(c);
+        }
+    }
+
+    /// If core `c` sleeps on an event that has now been posted, schedule its wake.
+    fn check_event_wait(&mut self, c: usize) {
+        let Some(Waiting::Event { clear, since }) = self.cores[c].waiting else {
+            return;
+        };
+        let mask = self.cores[c].mask;
+        let first = (0..32)
+            .filter(|&b| mask & (1 << b) != 0)
+            .map(|b| self.cores[c].arrival[b])
+            .min()
+            .unwrap_or(NEVER);
+        if first == NEVER {
+            return;
+        }
+        let at = first.max(since + cl::EU_SLEEP_REQUEST) + cl::EU_WAKEUP;
+        let value = self.buffer(c, first) & mask;
+        if clear {
+            self.clear(c, value);
+        }
+        self.cores[c].waiting = None;
+        self.note(at, c as u32, || format!("wakes, value {value:#x}"));
+        self.wakes.push(Wake {
+            core: c as u32,
+            at,
+            value,
+        });
+    }
+
+    fn clear(&mut self, c: usize, bits: u32) {
+        for b in 0..32 {
+            if bits & (1 << b) != 0 {
+                self.cores[c].arrival[b] = NEVER;
+            }
+        }
+    }
+
+    /// A wait by core `c` at cycle `now` on `buffer & mask`.
+    fn wait(&mut self, c: usize, now: u64, clear: bool) -> Access {
+        let ready = self.buffer(c, now) & self.cores[c].mask;
+        if ready != 0 {
+            if clear {
+                self.clear(c, ready);
+            }
+            return Access::Done(ready);
+        }
+        self.note(now, c as u32, || "sleeps".into());
+        self.cores[c].waiting = Some(Waiting::Event { clear, since: now });
+        self.check_event_wait(c);
+        if self.wakes.iter().any(|w| w.core == c as u32) {
+            // The event is on its way: the core sleeps until it arrives.
+            return Access::Sleep;
+        }
+        Access::Sleep
+    }
+
+    /// `wfi` on core `c`: sleep until an event of the mask arrives (nothing is cleared).
+    pub fn wfi(&mut self, c: usize, now: u64) -> Access {
+        match self.wait(c, now, false) {
+            Access::Done(_) => Access::Done(0),
+            a => a,
+        }
+    }
+
+    /// A load by core `c` at cycle `now` from offset `off` of its view.
+    pub fn load(&mut self, c: usize, off: u32, now: u64) -> Access {
+        let core = &self.cores[c];
+        match off {
+            0x00 => Access::Done(core.mask),
+            0x0c => Access::Done(core.irq_mask),
+            0x1c => Access::Done(self.buffer(c, now)),
+            0x38 => self.wait(c, now, false),
+            0x3c => self.wait(c, now, true),
+            0x80 => self.pop_dispatch(c, now),
+            0x84 => Access::Done(self.team),
+            0xc0..0xe0 => self.lock(c, ((off - 0xc0) / 4) as usize, now),
+            0x200..0x300 => {
+                let (n, reg) = (((off - 0x200) / 0x20) as usize, (off - 0x200) % 0x20);
+                let b = self.barriers[n];
+                match reg {
+                    0x00 => Access::Done(b.participants),
+                    0x04 => Access::Done(b.status),
+                    0x0c => Access::Done(b.target),
+                    0x18 | 0x1c => {
+                        self.arrive(c, n, now);
+                        self.wait_barrier(c, now, reg == 0x1c)
+                    }
+                    _ => Access::Fault,
+                }
+            }
+            _ => Access::Fault,
+        }
+    }
+
+    /// Barrier waits wait for event 16 whatever the core's mask (as PMSIS sets the mask for it).
+    fn wait_barrier(&mut self, c: usize, now: u64, clear: bool) -> Access {
+        let saved = self.cores[c].mask;
+        self.cores[c].mask |= 1 << EVT_BARRIER;
+        let r = self.wait(c, now, clear);
+        if matches!(r, Access::Done(_)) {
+            self.cores[c].mask = saved;
+        }
+        r
+    }
+
+    /// A store by core `c` at cycle `now` to offset `off` of its view.
+    pub fn store(&mut self, c: usize, off: u32, v: u32, now: u64) -> Access {
+        let later = now + cl::PERIPH_LATENCY;
+        match off {
+            0x00 => self.cores[c].mask = v,
+            0x04 => self.cores[c].mask &= !v,
+            0x08 => self.cores[c].mask |= v,
+            0x0c => self.cores[c].irq_mask = v,
+            0x10 => self.cores[c].irq_mask &= !v,
+            0x14 => self.cores[c].irq_mask |= v,
+            0x28 => self.clear(c, v),
+            0x80 => self.push_dispatch(v, later),
+            0x84 => self.team = v,
+            0xc0..0xe0 => self.unlock(c, ((off - 0xc0) / 4) as usize, later),
+            0x100..0x120 => self.post(v, (off - 0x100) / 4, later),
+            0x200..0x300 => {
+                let (n, reg) = (((off - 0x200) / 0x20) as usize, (off - 0x200) % 0x20);
+                match reg {
+                    0x00 => self.barriers[n].participants = v,
+                    0x0c => self.barriers[n].target = v,
+                    0x10 => self.arrive(c, n, now),
+                    _ => return Access::Fault,
+                }
+            }
+            _ => return Access::Fault,
+        }
+        Access::Done(0)
+    }
+
+    /// Core `c` reaches barrier `n` at cycle `now`.
+    fn arrive(&mut self, c: usize, n: usize, now: u64) {
+        self.note(now, c as u32, || format!("arrives at barrier {n}"));
+        let b = &mut self.barriers[n];
+        b.status |= 1 << c;
+        if b.participants != 0 && b.status & b.participants == b.participants {
+            b.status = 0;
+            let target = b.target;
+            self.note(now, c as u32, || format!("completes barrier {n}"));
+            self.post(target, EVT_BARRIER, now + cl::BARRIER - cl::EU_WAKEUP);
+        }
+    }
+
+    fn push_dispatch(&mut self, v: u32, at: u64) {
+        for c in 0..self.cores.len() {
+            if self.team & (1 << c) == 0 {
+                continue;
+            }
+            self.cores[c].fifo.push_back((v, at));
+            if let Some(Waiting::Dispatch { since }) = self.cores[c].waiting {
+                let (value, arrive) = self.cores[c].fifo.pop_front().expect("just pushed");
+                self.cores[c].waiting = None;
+                let at = arrive.max(since + cl::EU_SLEEP_REQUEST) + cl::EU_WAKEUP;
+                self.note(at, c as u32, || format!("wakes with dispatch {value:#x}"));
+                self.wakes.push(Wake {
+                    core: c as u32,
+                    at,
+                    value,
+                });
+            }
+        }
+    }
+
+    fn pop_dispatch(&mut self, c: usize, now: u64) -> Access {
+        match self.cores[c].fifo.front() {
+            Some(&(v, at)) if at <= now => {
+                self.cores[c].fifo.pop_front();
+                Access::Done(v)
+            }
+            Some(&(v, at)) => {
+                self.cores[c].fifo.pop_front();
+                let wake = at.max(now + cl::EU_SLEEP_REQUEST) + cl::EU_WAKEUP;
+                self.wakes.push(Wake {
+                    core: c as u32,
+                    at: wake,
+                    value: v,
+                });
+                Access::Sleep
+            }
+            None => {
+                self.note(now, c as u32, || "waits for dispatch".into());
+                self.cores[c].waiting = Some(Waiting::Dispatch { since: now });
+                Access::Sleep
+            }
+        }
+    }
+
+    fn lock(&mut self, c: usize, id: usize, now: u64) -> Access {
+        match self.mutex_owner[id] {
+            None => {
+                self.mutex_owner[id] = Some(c as u32);
+                Access::Done(0)
+            }
+            Some(_) => {
+                self.mutex_waiters[id].push(c as u32);
+                self.cores[c].waiting = Some(Waiting::Mutex { id, since: now });
+                Access::Sleep
+            }
+        }
+    }
+
+    fn unlock(&mut self, _c: usize, id: usize, at: u64) {
+        if self.mutex_waiters[id].is_empty() {
+            self.mutex_owner[id] = None;
+            return;
+        }
+        let next = self.mutex_waiters[id].remove(0);
+        self.mutex_owner[id] = Some(next);
+        if let Some(Waiting::Mutex { since, .. }) = self.cores[next as usize].waiting {
+            self.cores[next as usize].waiting = None;
+            let wake = at.max(since + cl::EU_SLEEP_REQUEST) + cl::EU_WAKEUP;
+            self.wakes.push(Wake {
+                core: next,
+                at: wake,
+                value: 0,
+            });
+        }
+    }
+
+    /// Is any core waiting for something that nothing can deliver any more? (For deadlock
+    /// reports: the machine asks when every core sleeps.)
+    pub fn waiting(&self, c: usize) -> bool {
+        self.cores[c].waiting.is_some()
+    }
+}
