@@ -119,3 +119,9 @@ fn trace_lines() {
     assert_eq!(v["status"], "pass");
     assert_eq!(v["instructions"].as_u64().unwrap() as usize, lines.len());
 }
+
+/// Every xcvsimd family and form, expected values from the CV32E40P manual v2.
+#[test]
+fn xcvsimd() {
+    check("xcvsimd");
+}
