@@ -6,6 +6,13 @@
 # unsigned readings of the same bits, .sci sign extension (-32..31) against zero extension
 # (0..63, for avgu/minu/maxu/shifts/dotup/unsigned compares), shift amounts masked to 4 (.h) or
 # 3 (.b) bits, and .sc using only the low lane of rs2.
+# The manual states zero extension for avgu/minu/maxu and the shifts; for dotup/sdotup ("all
+# operands are unsigned") and the unsigned compares ("unsigned comparison") it is read the same
+# way, as LLVM (uimm6) and the CV32E40P v2 decoder (IMMB_VU) do; the checks that depend on it use
+# an immediate (63) whose sign extension would give a different result.
+# cplxmul is only checked where the 32-bit sum of products cannot overflow (the one case that
+# can, -32768 * -32768 twice in cplxmul.i, is where the manual's unbounded ">>" and the
+# hardware's 32-bit datapath could disagree).
 
 # rd = op(\a, \b) with rd = a0 preset to \d: for the instructions that read rd (sdot*, insert,
 # shuffle2, packhi/packlo, cplxmul).
