@@ -125,3 +125,9 @@ fn trace_lines() {
 fn xcvsimd() {
     check("xcvsimd");
 }
+
+/// Every RV32C form through its explicit c.* mnemonic, c.ebreak through a trap handler.
+#[test]
+fn c_extension() {
+    check("c");
+}
