@@ -21,6 +21,7 @@
 
 use crate::counters::Profile;
 use crate::decode_cache::DecodeCache;
+use crate::devices::event_unit::{Access, Wake, EVT_DMA};
 use crate::hart::Hart;
 use crate::isa::{self, Class, Exception, Next};
 use crate::loader::{LoadError, Program};
@@ -67,6 +68,9 @@ pub struct Machine {
     max_cycles: u64,
     /// Round-robin position among cores at equal time.
     rr: usize,
+    /// Register (scoreboard numbering, 0 = none) that receives the value of the load a core
+    /// sleeps in, when it wakes.
+    pending: Vec<u8>,
 }
 
 /// What one instruction step ended with.
@@ -93,6 +97,7 @@ impl Machine {
             profile: Profile::default(),
             max_cycles: config.max_cycles,
             rr: 0,
+            pending: vec![0; cores as usize],
         })
     }
 
@@ -204,6 +209,13 @@ impl Machine {
                     }
                 }
             }
+            if let Some(tb) = self.bus.dma.next_beat() {
+                if best.is_none_or(|(bt, _, _)| tb <= bt) {
+                    self.dma_beat();
+                    continue;
+                }
+                second = second.min(tb);
+            }
             let Some((_, _, c)) = best else {
                 return self.deadlock();
             };
@@ -227,6 +239,60 @@ impl Machine {
                 }
             }
         }
+    }
+
+    /// Perform the DMA's next beat (timing mode): bank and port grants, the copy, completion.
+    fn dma_beat(&mut self) {
+        let Some(b) = self.bus.dma.beat() else {
+            return;
+        };
+        let timing = self.timing.as_mut().expect("timing mode");
+        let end = timing.dma_beat(b.at, b.tcdm, b.len);
+        if self.bus.dma_copy(b.tcdm, b.ext, b.len, b.to_l1).is_err() {
+            self.bus.dma.rejected += 1;
+        }
+        if let Some(done) = self.bus.dma.finish_beat(b.len, end) {
+            if done.event {
+                self.bus.eu.post(1 << done.core, EVT_DMA, done.at);
+            }
+        }
+        for w in self.bus.eu.take_wakes() {
+            self.wake(w);
+        }
+    }
+
+    /// Functional mode: complete every queued DMA transfer at once.
+    fn dma_drain(&mut self) {
+        while let Some(b) = self.bus.dma.beat() {
+            if self.bus.dma_copy(b.tcdm, b.ext, b.len, b.to_l1).is_err() {
+                self.bus.dma.rejected += 1;
+            }
+            if let Some(done) = self.bus.dma.finish_beat(b.len, b.at) {
+                if done.event {
+                    self.bus.eu.post(1 << done.core, EVT_DMA, done.at);
+                }
+            }
+        }
+    }
+
+    /// Wake a core that slept in the event unit: deliver the value of its load, move its clock.
+    fn wake(&mut self, w: Wake) {
+        let c = w.core as usize;
+        if c >= self.harts.len() {
+            return;
+        }
+        let r = std::mem::take(&mut self.pending[c]);
+        let h = &mut self.harts[c];
+        match r {
+            0 => {}
+            1..=31 => h.set_x(r, w.value),
+            _ => h.set_f32(r - 32, w.value),
+        }
+        if let Some(t) = self.timing.as_mut() {
+            t.sleep_until(c, w.at, &mut h.counters);
+            h.cycle = t.cores[c].time;
+        }
+        self.asleep[c] = false;
     }
 
     #[inline(always)]
@@ -298,7 +364,8 @@ impl Machine {
                     ex.divisor = divisor;
                 }
                 h.instret += 1;
-                return self.after_instruction(c, false);
+                let dst = inst.regs.dst[0];
+                return self.after_instruction(c, false, dst);
             }
             Next::Sleep => {
                 h.pc = h.pc.wrapping_add(inst.len as u32);
@@ -312,26 +379,50 @@ impl Machine {
             ex.divisor = divisor;
         }
         h.instret += 1;
-        self.after_instruction(c, slept)
+        let dst = inst.regs.dst[0];
+        if slept {
+            // wfi: sleep until an event of the core's mask arrives.
+            let now = self.bus.now;
+            if let Access::Done(_) = self.bus.eu.wfi(c, now) {
+                return self.after_instruction(c, false, 0);
+            }
+            self.asleep[c] = true;
+        }
+        self.after_instruction(c, slept, dst)
     }
 
     #[inline(always)]
-    fn after_instruction(&mut self, c: usize, slept: bool) -> Step {
+    fn after_instruction(&mut self, c: usize, slept: bool, dst: u8) -> Step {
         let step = if self.bus.attention() {
-            self.attend()
+            self.attend(c, dst)
         } else {
             Step::Ran
         };
-        let _ = c;
         match step {
-            Step::Ran if slept => Step::Slept,
+            Step::Ran if slept || self.asleep[c] => Step::Slept,
             s => s,
         }
     }
 
-    /// Handle what the bus flagged: stores into cached code, markers, a request to stop.
+    /// Handle what the bus flagged: an event-unit sleep, wake-ups, DMA work, stores into cached
+    /// code, markers, an icache flush, a request to stop.
     #[cold]
-    fn attend(&mut self) -> Step {
+    fn attend(&mut self, c: usize, dst: u8) -> Step {
+        if std::mem::take(&mut self.bus.sleep_request) {
+            self.asleep[c] = true;
+            self.pending[c] = dst;
+        }
+        if self.timing.is_none() && self.bus.dma.active() {
+            self.dma_drain();
+        }
+        for w in self.bus.eu.take_wakes() {
+            self.wake(w);
+        }
+        if std::mem::take(&mut self.bus.icache_flush) {
+            if let Some(t) = self.timing.as_mut() {
+                t.icache.flush();
+            }
+        }
         while let Some(a) = self.bus.pop_dirty_code() {
             self.cache.invalidate(a);
         }

@@ -19,6 +19,8 @@
 //! loop reads [`Bus::pop_dirty_code`] and drops the cached instructions at those addresses), so
 //! self-modifying code stays correct while data that shares a page with code costs little.
 
+use crate::devices::dma::Dma;
+use crate::devices::event_unit::{Access, EventUnit};
 use cost_models::memory_map as map;
 
 /// Offset of the end-of-computation register in the cluster control block (pulp-cluster-map.md):
@@ -101,6 +103,14 @@ pub struct Bus {
     pub last_access: (u32, u32),
     /// Marker stores not yet handled: (core, region id, begin = true / end = false).
     pub markers: Vec<(u32, u32, bool)>,
+    /// The event unit (per-core view at 0x10204000).
+    pub eu: EventUnit,
+    /// The cluster DMA (per-core channel at 0x10204400).
+    pub dma: Dma,
+    /// The current instruction's load asked the core to sleep (an event-unit wait).
+    pub sleep_request: bool,
+    /// The icache-control flush register was written.
+    pub icache_flush: bool,
     ctrl: [u32; CTRL_WORDS],
     /// One bit per 4 KiB page of the address space: the page holds predecoded code.
     code_pages: Vec<u64>,
@@ -163,6 +173,10 @@ impl Bus {
             now: 0,
             last_access: (0, 0),
             markers: Vec::new(),
+            eu: EventUnit::new(map::CLUSTER_CORES as usize),
+            dma: Dma::new(map::CLUSTER_CORES as usize),
+            sleep_request: false,
+            icache_flush: false,
             ctrl: [0; CTRL_WORDS],
             code_pages: vec![0; 1 << (32 - PAGE_SHIFT - 6)],
             dirty_code: Vec::new(),
@@ -389,10 +403,30 @@ impl Bus {
 
     fn periph_load(&mut self, addr: u32, size: u32) -> Result<u32, Fault> {
         let off = addr - map::PERIPH_BASE;
-        match off {
-            0..0x80 if size == 4 => Ok(self.ctrl[(off / 4) as usize]),
-            _ => Err(Fault { addr }),
+        let core = self.core as usize;
+        let r = match off {
+            0..0x80 if size == 4 => Some(self.ctrl[(off / 4) as usize]),
+            _ if size != 4 => None,
+            o if (map::EVENT_UNIT_CORE..map::EVENT_UNIT_CORE + 0x400).contains(&o) => {
+                match self.eu.load(core, o - map::EVENT_UNIT_CORE, self.now) {
+                    Access::Done(v) => Some(v),
+                    Access::Sleep => {
+                        self.sleep_request = true;
+                        self.attention = true;
+                        Some(0)
+                    }
+                    Access::Fault => None,
+                }
+            }
+            o if (map::DMA_CORE..map::DMA_CORE + 0x400).contains(&o) => {
+                self.dma.load(core, o - map::DMA_CORE)
+            }
+            _ => None,
+        };
+        if self.eu.has_wakes() {
+            self.attention = true;
         }
+        r.ok_or(Fault { addr })
     }
 
     fn periph_store(&mut self, addr: u32, size: u32, val: u32) -> Result<(), Fault> {
@@ -410,13 +444,53 @@ impl Bus {
             return Ok(());
         }
         let off = addr - map::PERIPH_BASE;
-        match off {
+        let core = self.core as usize;
+        let ok = match off {
             0..0x80 if size == 4 => {
                 self.ctrl[(off / 4) as usize] = val;
-                Ok(())
+                true
             }
-            _ => Err(Fault { addr }),
+            _ if size != 4 => false,
+            o if o == map::ICACHE_CTRL || o == map::ICACHE_CTRL + 4 => {
+                if o == map::ICACHE_CTRL + 4 {
+                    self.icache_flush = true;
+                    self.attention = true;
+                }
+                true
+            }
+            o if (map::EVENT_UNIT_CORE..map::EVENT_UNIT_CORE + 0x400).contains(&o) => {
+                let r = self.eu.store(core, o - map::EVENT_UNIT_CORE, val, self.now);
+                r != Access::Fault
+            }
+            o if (map::DMA_CORE..map::DMA_CORE + 0x400).contains(&o) => {
+                let ok = self
+                    .dma
+                    .store(core, o - map::DMA_CORE, val, self.now)
+                    .is_some();
+                self.attention = true;
+                ok
+            }
+            _ => false,
+        };
+        if self.eu.has_wakes() {
+            self.attention = true;
         }
+        if ok {
+            Ok(())
+        } else {
+            Err(Fault { addr })
+        }
+    }
+
+    /// Copy one DMA beat between L2 and L1 (functional part of the transfer).
+    pub fn dma_copy(&mut self, tcdm: u32, ext: u32, len: u32, to_l1: bool) -> Result<(), Fault> {
+        let (src, dst) = if to_l1 { (ext, tcdm) } else { (tcdm, ext) };
+        let bytes = self.read_bytes(src, len)?;
+        self.write_bytes(dst, &bytes)?;
+        for k in (0..len).step_by(2) {
+            self.note_code_write(dst + k);
+        }
+        Ok(())
     }
 }
 

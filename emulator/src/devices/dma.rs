@@ -170,9 +170,7 @@ impl Dma {
                 (t.ext + r * stride + k, row - k)
             }
         };
-        let len = (t.len - t.done)
-            .min(row_left)
-            .min(cl::DMA_BYTES_PER_CYCLE);
+        let len = (t.len - t.done).min(row_left).min(cl::DMA_BYTES_PER_CYCLE);
         Some(Beat {
             at,
             tcdm: t.tcdm + t.done,
@@ -222,7 +220,14 @@ mod tests {
     #[test]
     fn beats_of_a_1d_transfer() {
         let mut d = Dma::new(9);
-        let id = push(&mut d, 0, (1 << 17) | (1 << 20) | 20, 0x1000_0000, 0x1c01_0000, 100);
+        let id = push(
+            &mut d,
+            0,
+            (1 << 17) | (1 << 20) | 20,
+            0x1000_0000,
+            0x1c01_0000,
+            100,
+        );
         assert_eq!(d.load(0, 4), Some(1 << id));
         let mut t = d.next_beat().unwrap();
         assert_eq!(t, 100 + cl::DMA_SETUP);
@@ -263,10 +268,7 @@ mod tests {
         }
         assert_eq!(
             got,
-            vec![
-                (0x1000_0000, 0x1c01_0000, 6),
-                (0x1000_0006, 0x1c01_0064, 6)
-            ]
+            vec![(0x1000_0000, 0x1c01_0000, 6), (0x1000_0006, 0x1c01_0064, 6)]
         );
     }
 }

@@ -54,9 +54,17 @@ pub struct Wake {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Waiting {
     /// `buffer & mask != 0` (wait registers, barriers, `wfi`); `clear` clears the returned bits.
-    Event { clear: bool, since: u64 },
-    Dispatch { since: u64 },
-    Mutex { id: usize, since: u64 },
+    Event {
+        clear: bool,
+        since: u64,
+    },
+    Dispatch {
+        since: u64,
+    },
+    Mutex {
+        id: usize,
+        since: u64,
+    },
 }
 
 #[derive(Clone, Debug)]

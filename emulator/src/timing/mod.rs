@@ -365,6 +365,19 @@ impl ClusterTiming {
         core.fetch_line = u32::MAX;
     }
 
+    /// One DMA beat at cycle `at`: the L2 port and the TCDM banks of the words of
+    /// `[tcdm, tcdm + len)`; returns the cycle the engine can start its next beat.
+    pub fn dma_beat(&mut self, at: u64, tcdm: u32, len: u32) -> u64 {
+        let p = self.l2_port.request(0, at);
+        let mut end = p;
+        let mut w = tcdm & !3;
+        while w < tcdm + len {
+            end = end.max(self.tcdm.request(tcdm_bank(w, map::L1_BANKS), p));
+            w += 4;
+        }
+        end + 1
+    }
+
     /// A trap redirects the fetch: it costs a jump (EST: as a taken jump to `mtvec`).
     pub fn trap(&mut self, c: usize, k: &mut Counters) {
         let core = &mut self.cores[c];
