@@ -12,6 +12,7 @@
 //! | `{uimm}` | `imm` as an unsigned decimal |
 //! | `{hi20}` | `imm >> 12` as an unsigned decimal (lui, auipc) |
 //! | `{rm}` | `, rne` … `, rmm`, `, dyn`: the rounding mode |
+//! | `{rmlegacy}` | like `{rm}`, but nothing for `rne` (LLVM's `frmarglegacy`, used by exact widening conversions) |
 //! | `{rmimm}` | the second small immediate kept in `rm`, decimal |
 //! | `{csr}` | CSR by name, or its number |
 //! | `{aqrl}` | `.aq`, `.rl` or `.aqrl` from the `rm` field of an atomic |
@@ -64,6 +65,11 @@ pub fn render(e: &Encoding, i: &Inst) -> String {
                 out.push_str(", ");
                 out.push_str(RM[i.rm as usize & 7]);
             }
+            "rmlegacy" if i.rm & 7 != 0 => {
+                out.push_str(", ");
+                out.push_str(RM[i.rm as usize & 7]);
+            }
+            "rmlegacy" => {}
             "rmimm" => out.push_str(&i.rm.to_string()),
             "csr" => {
                 let n = (i.imm as u32) & 0xfff;
