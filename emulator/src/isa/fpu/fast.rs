@@ -6,11 +6,13 @@
 //! host computes `s`, the binary64 rounding (RNE) of the exact result `x` — exactly for `+`, `−`, `×`
 //! (up to a rounding error that [`two_sum`] recovers for sums), correctly rounded for `÷` and `√`,
 //! and for the fused multiply-add as the rounded sum of the exact product and the addend.
-//! [`Format::round_host`] then rounds `s` to the target format, and accepts only when `s` is not a
-//! midpoint of the target format. That makes the double rounding harmless: a target number or
-//! midpoint strictly between `x` and `s` would be a binary64 number nearer to `x` than `s`, which
-//! contradicts `s` being the nearest; so `x` and `s` lie in the same half-ulp interval of the target
-//! format, or `s` is itself a target number, and both round to the same target value.
+//! [`Format::round_host`] then rounds `s` to the target format. When `s` is known to equal `x`
+//! (products, conversions, sums and fused results whose TwoSum error is zero) that is the correct
+//! rounding, ties included. Otherwise it accepts only when `s` is not a midpoint of the target
+//! format, which makes the double rounding harmless: a target number or midpoint strictly between
+//! `x` and `s` would be a binary64 number nearer to `x` than `s`, which contradicts `s` being the
+//! nearest; so `x` and `s` lie in the same half-ulp interval of the target format, or `s` is itself
+//! a target number, and both round to the same target value.
 //!
 //! Why the flags are right. `round_host` also rejects `s` outside the normal range (except zero) and
 //! results that round to infinity. So the accepted result is finite, and since `|s| ≥ 2^EMIN`, the
@@ -37,8 +39,9 @@ pub fn two_sum(a: f64, b: f64, s: f64) -> f64 {
 pub fn add<F: Format>(a: u32, b: u32) -> Option<Fp> {
     let (x, y) = (F::to_host(a), F::to_host(b));
     let s = x + y;
-    let bits = F::round_host(s)?;
-    let inexact = two_sum(x, y, s) != 0.0 || F::to_host(bits) != s;
+    let err = two_sum(x, y, s);
+    let bits = F::round_host(s, err == 0.0)?;
+    let inexact = err != 0.0 || F::to_host(bits) != s;
     Some(Fp {
         bits,
         flags: nx(inexact),
@@ -49,7 +52,7 @@ pub fn add<F: Format>(a: u32, b: u32) -> Option<Fp> {
 #[inline(always)]
 pub fn mul<F: Format>(a: u32, b: u32) -> Option<Fp> {
     let s = F::to_host(a) * F::to_host(b);
-    let bits = F::round_host(s)?;
+    let bits = F::round_host(s, true)?;
     Some(Fp {
         bits,
         flags: nx(F::to_host(bits) != s),
@@ -61,7 +64,7 @@ pub fn mul<F: Format>(a: u32, b: u32) -> Option<Fp> {
 #[inline(always)]
 pub fn div<F: Format>(a: u32, b: u32) -> Option<Fp> {
     let (x, y) = (F::to_host(a), F::to_host(b));
-    let bits = F::round_host(x / y)?;
+    let bits = F::round_host(x / y, false)?;
     let inexact = bits & !F::SIGN != 0 && F::to_host(bits) * y != x;
     Some(Fp {
         bits,
@@ -73,7 +76,7 @@ pub fn div<F: Format>(a: u32, b: u32) -> Option<Fp> {
 #[inline(always)]
 pub fn sqrt<F: Format>(a: u32) -> Option<Fp> {
     let x = F::to_host(a);
-    let bits = F::round_host(x.sqrt())?;
+    let bits = F::round_host(x.sqrt(), false)?;
     let r = F::to_host(bits);
     Some(Fp {
         bits,
@@ -88,8 +91,9 @@ pub fn fma<F: Format>(a: u32, b: u32, c: u32) -> Option<Fp> {
     let p = F::to_host(a) * F::to_host(b);
     let z = F::to_host(c);
     let s = p + z;
-    let bits = F::round_host(s)?;
-    let inexact = two_sum(p, z, s) != 0.0 || F::to_host(bits) != s;
+    let err = two_sum(p, z, s);
+    let bits = F::round_host(s, err == 0.0)?;
+    let inexact = err != 0.0 || F::to_host(bits) != s;
     Some(Fp {
         bits,
         flags: nx(inexact),
@@ -100,7 +104,7 @@ pub fn fma<F: Format>(a: u32, b: u32, c: u32) -> Option<Fp> {
 #[inline(always)]
 pub fn convert<From: Format, To: Format>(a: u32) -> Option<Fp> {
     let s = From::to_host(a);
-    let bits = To::round_host(s)?;
+    let bits = To::round_host(s, true)?;
     Some(Fp {
         bits,
         flags: nx(To::to_host(bits) != s),
@@ -111,7 +115,7 @@ pub fn convert<From: Format, To: Format>(a: u32) -> Option<Fp> {
 #[inline(always)]
 pub fn from_int<F: Format>(x: u32, signed: bool) -> Option<Fp> {
     let s = if signed { x as i32 as f64 } else { x as f64 };
-    let bits = F::round_host(s)?;
+    let bits = F::round_host(s, true)?;
     Some(Fp {
         bits,
         flags: nx(F::to_host(bits) != s),

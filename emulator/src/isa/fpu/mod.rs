@@ -19,6 +19,7 @@ pub mod fast;
 pub mod soft;
 
 use crate::hart::fflags::{NV, NX};
+use std::cmp::Ordering;
 
 /// Rounding modes (`rm`/`frm` encodings, unprivileged spec table 11.1).
 pub mod rm {
@@ -78,9 +79,10 @@ pub trait Format {
     fn to_host(bits: u32) -> f64;
 
     /// `x` rounded to nearest-even in this format, if `x` is zero, or if it lies in the normal
-    /// range, is not halfway between two numbers of the format, and does not round to infinity.
-    /// `None` otherwise.
-    fn round_host(x: f64) -> Option<u32>;
+    /// range, does not round to infinity, and — unless the caller knows `x` is `exact` (the exact
+    /// result itself, not a binary64 rounding of it) — is not halfway between two numbers of the
+    /// format. `None` otherwise.
+    fn round_host(x: f64, exact: bool) -> Option<u32>;
 }
 
 /// IEEE binary32 (`.s` instructions).
@@ -101,14 +103,14 @@ impl Format for F32 {
     }
 
     #[inline(always)]
-    fn round_host(x: f64) -> Option<u32> {
+    fn round_host(x: f64, exact: bool) -> Option<u32> {
         if x == 0.0 {
             return Some(((x.to_bits() >> 32) as u32) & Self::SIGN);
         }
         // |x| >= 2^-126 (binary64 biased exponent 1023 - 126); in the binary32 normal range a
         // binary32 ulp is 2^29 binary64 ulps, so a midpoint has only bit 28 set of the low 29 bits.
         let b = x.to_bits();
-        if (b >> 52) & 0x7ff < 897 || b & 0x1fff_ffff == 0x1000_0000 {
+        if (b >> 52) & 0x7ff < 897 || (!exact && b & 0x1fff_ffff == 0x1000_0000) {
             return None;
         }
         let r = x as f32; // IEEE conversion, round to nearest even
@@ -133,7 +135,7 @@ impl Format for F16 {
     }
 
     #[inline(always)]
-    fn round_host(x: f64) -> Option<u32> {
+    fn round_host(x: f64, exact: bool) -> Option<u32> {
         let b = x.to_bits();
         let sign = ((b >> 48) as u32) & 0x8000;
         if x == 0.0 {
@@ -145,11 +147,15 @@ impl Format for F16 {
             return None;
         }
         let frac = b & ((1 << 52) - 1);
+        let keep = (frac >> 42) as u32;
         let rest = frac & ((1 << 42) - 1);
-        if rest == 1 << 41 {
-            return None; // midpoint
-        }
-        let h = (((e - 1008) << 10) | (frac >> 42) as u32) + (rest > 1 << 41) as u32;
+        let up = match rest.cmp(&(1 << 41)) {
+            Ordering::Less => 0,
+            Ordering::Greater => 1,
+            Ordering::Equal if exact => keep & 1, // a tie: to even
+            Ordering::Equal => return None,       // a midpoint that may not be the exact value
+        };
+        let h = (((e - 1008) << 10) | keep) + up;
         (h < 0x7c00).then_some(sign | h)
     }
 }
@@ -400,7 +406,7 @@ mod tests {
             // Subnormals are outside the fast path's range; normals and zeros round-trip.
             let normal_or_zero = h & 0x7c00 != 0 || h & 0x3ff == 0;
             assert_eq!(
-                F16::round_host(x),
+                F16::round_host(x, true),
                 normal_or_zero.then_some(h),
                 "{h:#06x} -> {x:e}"
             );
