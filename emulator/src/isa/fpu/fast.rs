@@ -39,7 +39,11 @@ pub fn two_sum(a: f64, b: f64, s: f64) -> f64 {
 pub fn add<F: Format>(a: u32, b: u32) -> Option<Fp> {
     let (x, y) = (F::to_host(a), F::to_host(b));
     let s = x + y;
-    let err = two_sum(x, y, s);
+    let err = if F::SUM_EXACT_IN_HOST {
+        0.0
+    } else {
+        two_sum(x, y, s)
+    };
     let bits = F::round_host(s, err == 0.0)?;
     let inexact = err != 0.0 || F::to_host(bits) != s;
     Some(Fp {

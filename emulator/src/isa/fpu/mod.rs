@@ -74,6 +74,9 @@ pub trait Format {
     const BIAS: i32 = (1 << (Self::EXP - 1)) - 1;
     /// Exponent of the smallest normal number.
     const EMIN: i32 = 1 - Self::BIAS;
+    /// Is the sum of any two values of the format exact in binary64? (Lets the fast path skip the
+    /// error term of a sum.)
+    const SUM_EXACT_IN_HOST: bool;
 
     /// The exact value of `bits` as an `f64` (every binary32 and binary16 value is one).
     fn to_host(bits: u32) -> f64;
@@ -96,6 +99,8 @@ pub struct F16;
 impl Format for F32 {
     const EXP: u32 = 8;
     const MAN: u32 = 23;
+    // Exponents span 2^-149 .. 2^127: a sum can need far more than 53 bits.
+    const SUM_EXACT_IN_HOST: bool = false;
 
     #[inline(always)]
     fn to_host(bits: u32) -> f64 {
@@ -121,6 +126,9 @@ impl Format for F32 {
 impl Format for F16 {
     const EXP: u32 = 5;
     const MAN: u32 = 10;
+    // Every binary16 value is a multiple of 2^-24 below 2^16 in magnitude, so a sum is a multiple of
+    // 2^-24 below 2^17: at most 41 significant bits.
+    const SUM_EXACT_IN_HOST: bool = true;
 
     #[inline(always)]
     fn to_host(bits: u32) -> f64 {

@@ -345,20 +345,22 @@ pub fn sqrt<F: Format>(a: u32, rm: u8) -> Fp {
         Val::Zero(_) | Val::Inf(false) => Fp::exact(a),
         Val::Inf(true) | Val::Num(Num { sign: true, .. }) => invalid::<F>(),
         Val::Num(x) => {
-            // Scale the significand up by an even shift to about 120 bits (keeping the exponent
-            // even), so the integer square root has about 60 bits; its remainder is the sticky bit.
-            let mut sh = x.sig.leading_zeros() as i32 - 7;
+            // Scale the (at most 24-bit) significand up to 62 or 63 bits of a u64 by a shift that
+            // leaves the exponent even, so the integer square root has 31 or 32 bits (at least
+            // MAN + 3); a nonzero remainder is the sticky bit.
+            let sig = x.sig as u64;
+            let mut sh = sig.leading_zeros() as i32 - 2;
             if (x.exp - sh) & 1 != 0 {
                 sh += 1;
             }
-            let n = x.sig << sh;
+            let n = sig << sh;
             let r = n.isqrt();
-            let sticky = (r * r != n) as u128;
+            let sticky = (r * r != n) as u64;
             round_pack::<F>(
                 Num {
                     sign: false,
                     exp: (x.exp - sh) / 2,
-                    sig: r | sticky,
+                    sig: (r | sticky) as u128,
                 },
                 rm,
             )
