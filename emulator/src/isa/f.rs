@@ -1,6 +1,6 @@
-//! F: single-precision floating point (unprivileged spec, chapter 11): loads and stores,
-//! arithmetic, fused multiply-add, sign injection, min/max, conversions, moves, comparisons and
-//! classification, with FLEN = 32.
+//! F: single-precision floating point (unprivileged spec v20191213, chapter 11, F version 2.2):
+//! loads and stores, arithmetic, fused multiply-add, sign injection, min/max, conversions, moves,
+//! comparisons and classification, with FLEN = 32.
 //!
 //! The semantics functions here are generic over the format ([`FReg`]: how a value of the format
 //! is read from and written to the float register file), so the Zfh table (`zfh.rs`) instantiates

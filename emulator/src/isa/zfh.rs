@@ -1,6 +1,7 @@
-//! Zfh: half-precision floating point (unprivileged spec, chapter 20 "Zfh and Zfhmin"), with
-//! FLEN = 32 and no D: half values are NaN-boxed in the 32-bit float registers, and an operand that
-//! is not properly boxed reads as the canonical half NaN (section 12.2 "NaN Boxing"). The transfer
+//! Zfh: half-precision floating point (the ratified "Zfh and Zfhmin" chapter of the unprivileged
+//! spec, version 1.0), with FLEN = 32 and no D: half values are NaN-boxed in the 32-bit float
+//! registers, and an operand that is not properly boxed reads as the canonical half NaN ("NaN Boxing
+//! of Narrower Values", section 12.2 of v20191213). The transfer
 //! instructions (`flh`/`fsh`, `fmv.h.x`/`fmv.x.h`) box what they write and move the low 16 bits
 //! unchecked. The semantics are the generic ones of the F extension instantiated for binary16.
 

@@ -4,6 +4,8 @@
 
 #![allow(dead_code)]
 
+use emulator::isa::fpu::{rm, Fp};
+
 /// xorshift64* with a fixed seed.
 pub struct Rng(u64);
 
@@ -146,4 +148,128 @@ impl Fmt {
             _ => self.operand(r),
         }
     }
+}
+
+pub const NV: u8 = 16;
+pub const DZ: u8 = 8;
+pub const OF: u8 = 4;
+pub const UF: u8 = 2;
+pub const NX: u8 = 1;
+pub const MODES: [u8; 5] = [rm::RNE, rm::RTZ, rm::RDN, rm::RUP, rm::RMM];
+
+pub fn is_nan(f: Fmt, b: u32) -> bool {
+    b & (f.sign() - 1) > f.emax() << f.man
+}
+
+pub fn canonical_nan(f: Fmt) -> u32 {
+    (f.emax() << f.man) | (1 << (f.man - 1))
+}
+
+/// Collects mismatches and reports the first ones.
+pub struct Report {
+    name: &'static str,
+    count: usize,
+    failures: Vec<String>,
+}
+
+impl Report {
+    pub fn new(name: &'static str) -> Report {
+        Report {
+            name,
+            count: 0,
+            failures: Vec::new(),
+        }
+    }
+
+    /// Compare `got` with the oracle's bits and flags. `skip_uf_at_min_normal` ignores the UF bit
+    /// when the result is an inexact smallest normal (where APFloat's underflow rule differs), and
+    /// the OF bit for an inexact largest finite result.
+    pub fn check(&mut self, f: Fmt, what: &dyn Fn() -> String, got: Fp, want: Fp, skip_uf: bool) {
+        let want_bits = if is_nan(f, want.bits) {
+            canonical_nan(f)
+        } else {
+            want.bits
+        };
+        self.check_raw(
+            f,
+            what,
+            got,
+            Fp {
+                bits: want_bits,
+                flags: want.flags,
+            },
+            skip_uf,
+        );
+    }
+
+    /// Compare bits exactly (integer results), otherwise as [`Report::check`].
+    pub fn check_raw(
+        &mut self,
+        f: Fmt,
+        what: &dyn Fn() -> String,
+        got: Fp,
+        want: Fp,
+        skip_uf: bool,
+    ) {
+        self.count += 1;
+        let want_bits = want.bits;
+        let mut mask = 0x1f;
+        let mag = got.bits & (f.sign() - 1);
+        if skip_uf && mag == 1 << f.man && got.flags & NX != 0 {
+            mask &= !UF;
+        }
+        // APFloat does not raise overflow when a directed mode rounds an overflow to the largest
+        // finite number (IEEE 754 does; x86 checks these for binary32 and half conversions).
+        if skip_uf && mag == (f.emax() << f.man) - 1 && got.flags & NX != 0 {
+            mask &= !OF;
+        }
+        if got.bits != want_bits || got.flags & mask != want.flags & mask {
+            if self.failures.len() < 30 {
+                self.failures.push(format!(
+                    "{}: got {:#x} flags {:#07b}, oracle {:#x} flags {:#07b}",
+                    what(),
+                    got.bits,
+                    got.flags,
+                    want_bits,
+                    want.flags
+                ));
+            } else {
+                self.failures.push(String::new());
+            }
+        }
+    }
+
+    pub fn finish(self) {
+        assert!(self.count > 0);
+        assert!(
+            self.failures.is_empty(),
+            "{}: {} of {} cases differ from the oracle:\n{}",
+            self.name,
+            self.failures.len(),
+            self.count,
+            self.failures.join("\n")
+        );
+    }
+}
+
+/// Operand pairs: a mixture, with the second often related to the first.
+pub fn pairs(f: Fmt, seed: u64, n: usize) -> Vec<(u32, u32)> {
+    let mut r = Rng::new(seed);
+    let mut v = Vec::with_capacity(n);
+    let sp = f.specials();
+    for &a in &sp {
+        for &b in &sp {
+            v.push((a, b));
+        }
+    }
+    while v.len() < n {
+        let a = f.operand(&mut r);
+        let b = if r.bit() {
+            f.related(&mut r, a)
+        } else {
+            f.operand(&mut r)
+        };
+        v.push((a, b));
+    }
+    v
 }

@@ -1,7 +1,8 @@
 //! IEEE 754 binary32 and binary16 arithmetic as the RISC-V F and Zfh extensions define it
-//! (unprivileged spec, chapter 11 "F", section 11.2 for `fcsr`/rounding modes/flags, section 11.3 for
-//! NaN generation, chapter 20 "Zfh"): every operation returns the result bits and the exception
-//! flags it raises, for any of the five rounding modes.
+//! (unprivileged spec v20191213, chapter 11 "F" version 2.2: section 11.2 for `fcsr`, rounding modes
+//! and flags, 11.3 for NaN generation, 11.4 for subnormals; and the ratified "Zfh and Zfhmin"
+//! chapter, version 1.0): every operation returns the result bits and the exception flags it raises,
+//! for any of the five rounding modes.
 //!
 //! RISC-V specifics implemented here: NaN results are always the canonical NaN (`0x7fc00000`,
 //! `0x7e00`); tininess is detected after rounding; `fmin`/`fmax` are the IEEE 754-2019

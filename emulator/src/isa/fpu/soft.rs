@@ -1,6 +1,6 @@
 //! The exact path: a software implementation of IEEE 754 binary32/binary16 arithmetic for every
 //! rounding mode and every operand, with the RISC-V rules for NaNs and flags (unprivileged spec
-//! chapter 11; tininess after rounding, section 11.3).
+//! v20191213 chapter 11; tininess after rounding, section 11.4).
 //!
 //! Every operation first handles NaNs, infinities and zeros, then computes the exact result (or, for
 //! division and square root, a truncated result with a "sticky" bit recording a nonzero remainder)
