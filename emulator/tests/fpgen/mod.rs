@@ -1,6 +1,6 @@
-//! Deterministic operand generation for the floating-point tests: a xorshift generator and operand
-//! distributions that reach the hard cases (special values, subnormals, overflow, cancellation,
-//! exact results and ties).
+//! Shared by the floating-point tests: a deterministic xorshift generator, operand distributions
+//! that reach the hard cases (special values, subnormals, overflow, cancellation, exact results and
+//! ties), and [`Report`], which compares results and flags with an oracle's.
 
 #![allow(dead_code)]
 

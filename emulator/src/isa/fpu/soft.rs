@@ -354,7 +354,7 @@ pub fn sqrt<F: Format>(a: u32, rm: u8) -> Fp {
                 sh += 1;
             }
             let n = sig << sh;
-            let r = n.isqrt();
+            let r = isqrt(n);
             let sticky = (r * r != n) as u64;
             round_pack::<F>(
                 Num {
@@ -366,6 +366,21 @@ pub fn sqrt<F: Format>(a: u32, rm: u8) -> Fp {
             )
         }
     }
+}
+
+/// `⌊√n⌋`: the host's binary64 square root as an estimate (within a few units), then corrected
+/// until `r² ≤ n < (r + 1)²`.
+#[inline]
+fn isqrt(n: u64) -> u64 {
+    let sq = |r: u64| r as u128 * r as u128;
+    let mut r = (n as f64).sqrt() as u64;
+    while sq(r) > n as u128 {
+        r -= 1;
+    }
+    while sq(r + 1) <= n as u128 {
+        r += 1;
+    }
+    r
 }
 
 /// Convert between formats; NaNs become the canonical NaN of the destination (NV if signaling).
@@ -570,6 +585,19 @@ mod tests {
         );
         // An exact subnormal result is not an underflow.
         assert_eq!(round_pack::<F16>(num(3, -24), rm::RNE), Fp::exact(3));
+    }
+
+    #[test]
+    fn integer_square_root() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        for k in 0..100_000u64 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            for n in [x, x >> (k % 64), k, u64::MAX - k, (k * k).wrapping_sub(1)] {
+                assert_eq!(isqrt(n), n.isqrt(), "{n}");
+            }
+        }
     }
 
     #[test]
