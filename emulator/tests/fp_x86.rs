@@ -1,10 +1,11 @@
 //! The binary32 FPU and the binary32/binary16 conversions against the host's x86 SSE/FMA/F16C unit,
 //! run with the rounding mode and exception flags of `MXCSR` inside one `asm!` block: `+ − × ÷ √`,
 //! fused multiply-add, float↔integer, and binary32↔binary16 conversions, in RNE, RTZ, RDN and RUP
-//! (x86 has no RMM), on deterministic pseudo-random operands (see `fpgen`). x86 detects tininess
-//! after rounding, as RISC-V does, so every flag is compared exactly. Both the dispatching functions
-//! (fast path for RNE) and the exact path are checked. NaN results must be the canonical NaN; the
-//! oracle's NaN payloads are ignored.
+//! (x86 has no RMM), on deterministic pseudo-random operands (see `fpgen`). binary16 `+ − ×` and
+//! FMA are checked too, by rounding their exact result to odd in binary32 and converting that with
+//! `vcvtps2ph`. x86 detects tininess after rounding, as RISC-V does, so every flag is compared
+//! exactly. Both the dispatching functions (fast path for RNE) and the exact path are checked. NaN
+//! results must be the canonical NaN; the oracle's NaN payloads are ignored.
 
 #![cfg(target_arch = "x86_64")]
 
@@ -426,6 +427,149 @@ fn half_conversions_match_x86() {
             let what = || format!("fcvt.h.s {a:#010x} rm {m}");
             rep.check(H, &what, fpu::convert::<F32, F16>(a, m), want, false);
             let exact = soft::convert::<F32, F16>(a, m);
+            rep.check(H, &|| format!("exact {}", what()), exact, want, false);
+        }
+    }
+    rep.finish();
+}
+
+/// The exact binary64 value `x` (a sum or product of binary16 values: finite, and zero or within
+/// the binary32 normal range) rounded to binary32 by rounding to odd: truncate, and set the last
+/// bit if anything was discarded. Rounding that to binary16 (11 bits, at most 22 = 24 − 2) in any
+/// mode gives the same result, and the same inexact, overflow and tininess-after-rounding
+/// verdicts, as rounding `x` itself.
+fn round_to_odd_f32(x: f64) -> u32 {
+    let b = x.to_bits();
+    let sign = ((b >> 63) as u32) << 31;
+    if x == 0.0 {
+        return sign;
+    }
+    let e = ((b >> 52) & 0x7ff) as i32 - 1023;
+    assert!(
+        (-126..=127).contains(&e),
+        "{x:e} outside the binary32 normal range"
+    );
+    let m = b & ((1 << 52) - 1);
+    let sticky = (m & ((1 << 29) - 1) != 0) as u32;
+    sign | (((e + 127) as u32) << 23) | (m >> 29) as u32 | sticky
+}
+
+/// binary16 `+ − ×` in four modes: the exact result (binary64 holds any sum or product of two
+/// halves exactly), rounded to odd in binary32, then rounded to binary16 by `vcvtps2ph` with its
+/// flags. Unlike the APFloat test this compares UF and OF exactly.
+#[test]
+fn binary16_arithmetic_matches_x86() {
+    if !std::is_x86_feature_detected!("f16c") {
+        eprintln!("host without F16C: skipped");
+        return;
+    }
+    let host = <F16 as fpu::Format>::to_host;
+    let mut reps = [
+        Report::new("fadd.h"),
+        Report::new("fsub.h"),
+        Report::new("fmul.h"),
+    ];
+    for (a, b) in pairs(H, 9, 300_000) {
+        let finite = |v: u32| v & 0x7c00 != 0x7c00;
+        if !finite(a) || !finite(b) {
+            continue;
+        }
+        let (x, y) = (host(a), host(b));
+        type Op = fn(u32, u32, u8) -> Fp;
+        // (exact result, addend for a sum, dispatching and exact implementations)
+        let ops: [(f64, Option<f64>, Op, Op); 3] = [
+            (x + y, Some(y), fpu::add::<F16>, soft::add::<F16>),
+            (x - y, Some(-y), fpu::sub::<F16>, |a, b, m| {
+                soft::add::<F16>(a, b ^ 0x8000, m)
+            }),
+            (x * y, None, fpu::mul::<F16>, soft::mul::<F16>),
+        ];
+        for (rep, (exact, addend, dispatch, soft_op)) in reps.iter_mut().zip(ops) {
+            for m in X86_MODES {
+                let mut want = x86::to_half(round_to_odd_f32(exact), m);
+                if let Some(z) = addend.filter(|_| exact == 0.0) {
+                    // An exact zero sum is +0, or −0 when rounding down, unless both operands
+                    // are zeros of the same sign (the binary64 sum was computed in RNE).
+                    let same_zeros =
+                        x == 0.0 && z == 0.0 && x.is_sign_negative() == z.is_sign_negative();
+                    if !same_zeros {
+                        want.bits = if m == rm::RDN { 0x8000 } else { 0 };
+                    }
+                }
+                let name = rep.name;
+                let what = || format!("{name} {a:#06x} {b:#06x} rm {m}");
+                rep.check(H, &what, dispatch(a, b, m), want, false);
+                rep.check(
+                    H,
+                    &|| format!("exact {}", what()),
+                    soft_op(a, b, m),
+                    want,
+                    false,
+                );
+            }
+        }
+    }
+    for rep in reps {
+        rep.finish();
+    }
+}
+
+/// The exact value `s + e` (`s` the binary64 rounding, `e` its error as TwoSum gives it) rounded to
+/// odd in binary32. When `e` is nonzero and `s` is on the binary32 grid, the exact value lies just
+/// beyond or just short of `s`, between `s` and its neighbour; the odd one of the two is the result.
+/// Otherwise `s` and the exact value are strictly inside the same binary32 interval.
+fn round_to_odd_f32_pair(s: f64, e: f64) -> u32 {
+    let t = round_to_odd_f32(s);
+    if e == 0.0 || s.to_bits() & ((1 << 29) - 1) != 0 {
+        return t;
+    }
+    if e.is_sign_negative() == s.is_sign_negative() {
+        t | 1 // magnitude just above |s|
+    } else {
+        (t - 1) | 1 // just below
+    }
+}
+
+/// binary16 fused multiply-add in four modes, the same way: the product of two halves is exact in
+/// binary64, TwoSum gives the sum's exact error, and the exact fused result is rounded to odd in
+/// binary32 and then to binary16 by `vcvtps2ph`. Every value involved is a multiple of 2^-48 below
+/// 2^34, inside the binary32 normal range.
+#[test]
+fn binary16_fma_matches_x86() {
+    if !std::is_x86_feature_detected!("f16c") {
+        eprintln!("host without F16C: skipped");
+        return;
+    }
+    let host = <F16 as fpu::Format>::to_host;
+    let finite = |v: u32| v & 0x7c00 != 0x7c00;
+    let mut r = Rng::new(10);
+    let mut rep = Report::new("fmadd.h");
+    for (a, b) in pairs(H, 11, 300_000) {
+        let p = fpu::mul::<F16>(a, b, rm::RNE).bits;
+        let c = match r.below(3) {
+            0 => H.related(&mut r, p ^ 0x8000),
+            1 => H.related(&mut r, p),
+            _ => H.operand(&mut r),
+        };
+        if !finite(a) || !finite(b) || !finite(c) {
+            continue;
+        }
+        let (x, y, z) = (host(a), host(b), host(c));
+        let prod = x * y;
+        let s = prod + z;
+        let e = emulator::isa::fpu::fast::two_sum(prod, z, s);
+        for m in X86_MODES {
+            let mut want = x86::to_half(round_to_odd_f32_pair(s, e), m);
+            if s == 0.0 {
+                let same_zeros =
+                    prod == 0.0 && z == 0.0 && prod.is_sign_negative() == z.is_sign_negative();
+                if !same_zeros {
+                    want.bits = if m == rm::RDN { 0x8000 } else { 0 };
+                }
+            }
+            let what = || format!("fmadd.h {a:#06x} {b:#06x} {c:#06x} rm {m}");
+            rep.check(H, &what, fpu::fma::<F16>(a, b, c, m), want, false);
+            let exact = soft::fma::<F16>(a, b, c, m);
             rep.check(H, &|| format!("exact {}", what()), exact, want, false);
         }
     }

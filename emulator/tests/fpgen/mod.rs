@@ -167,7 +167,8 @@ pub fn canonical_nan(f: Fmt) -> u32 {
 
 /// Collects mismatches and reports the first ones.
 pub struct Report {
-    name: &'static str,
+    /// The operation under test, for messages.
+    pub name: &'static str,
     count: usize,
     failures: Vec<String>,
 }
