@@ -575,3 +575,34 @@ fn binary16_fma_matches_x86() {
     }
     rep.finish();
 }
+
+/// binary16 division in four modes: the binary64 quotient `q` with the sign of its error from the
+/// exact residual `x − q·y` (one fused multiply-add), rounded to odd in binary32 and converted by
+/// `vcvtps2ph`. Quotients of nonzero finite halves lie within 2^-40 .. 2^40.
+#[test]
+fn binary16_div_matches_x86() {
+    if !std::is_x86_feature_detected!("f16c") {
+        eprintln!("host without F16C: skipped");
+        return;
+    }
+    let host = <F16 as fpu::Format>::to_host;
+    let mut rep = Report::new("fdiv.h");
+    for (a, b) in pairs(H, 12, 300_000) {
+        let usable = |v: u32| v & 0x7c00 != 0x7c00 && v & 0x7fff != 0;
+        if !usable(a) || !usable(b) {
+            continue;
+        }
+        let (x, y) = (host(a), host(b));
+        let q = x / y;
+        let residual = (-q).mul_add(y, x); // exact: x − q·y
+        let err = residual * y.signum(); // the sign of x/y − q
+        for m in X86_MODES {
+            let want = x86::to_half(round_to_odd_f32_pair(q, err), m);
+            let what = || format!("fdiv.h {a:#06x} {b:#06x} rm {m}");
+            rep.check(H, &what, fpu::div::<F16>(a, b, m), want, false);
+            let exact = soft::div::<F16>(a, b, m);
+            rep.check(H, &|| format!("exact {}", what()), exact, want, false);
+        }
+    }
+    rep.finish();
+}
