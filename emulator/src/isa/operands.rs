@@ -84,8 +84,17 @@ pub fn r(w: u32) -> Option<Ops> {
     })
 }
 
-/// rd, rs1, rs2, rs3 and the rounding mode (fused multiply-add).
+/// The reserved static rounding modes 5 and 6 make an F/Zfh encoding illegal (unprivileged spec,
+/// table 13.1: "Reserved for future use"), as LLVM's decoder also treats them.
+fn valid_rm(w: u32) -> bool {
+    !matches!(funct3(w), 5 | 6)
+}
+
+/// rd, rs1, rs2, rs3 and the rounding mode (fused multiply-add); `None` for a reserved rm.
 pub fn r4(w: u32) -> Option<Ops> {
+    if !valid_rm(w) {
+        return None;
+    }
     Some(Ops {
         rd: rd(w),
         rs1: rs1(w),
@@ -96,8 +105,11 @@ pub fn r4(w: u32) -> Option<Ops> {
     })
 }
 
-/// rd, rs1, rs2 and the rounding mode.
+/// rd, rs1, rs2 and the rounding mode; `None` for a reserved rm.
 pub fn r_rm(w: u32) -> Option<Ops> {
+    if !valid_rm(w) {
+        return None;
+    }
     Some(Ops {
         rd: rd(w),
         rs1: rs1(w),
