@@ -68,6 +68,8 @@ pub struct Machine {
     max_cycles: u64,
     /// Round-robin position among cores at equal time.
     rr: usize,
+    /// Whose turn it is when the DMA and a core want the same cycle.
+    dma_turn: bool,
     /// Register (scoreboard numbering, 0 = none) that receives the value of the load a core
     /// sleeps in, when it wakes.
     pending: Vec<u8>,
@@ -97,6 +99,7 @@ impl Machine {
             profile: Profile::default(),
             max_cycles: config.max_cycles,
             rr: 0,
+            dma_turn: false,
             pending: vec![0; cores as usize],
         })
     }
@@ -210,7 +213,16 @@ impl Machine {
                 }
             }
             if let Some(tb) = self.bus.dma.next_beat() {
-                if best.is_none_or(|(bt, _, _)| tb <= bt) {
+                // On a tie the DMA and the cores take turns (round-robin at the banks).
+                let dma_first = match best {
+                    None => true,
+                    Some((bt, _, _)) if tb == bt => {
+                        self.dma_turn = !self.dma_turn;
+                        self.dma_turn
+                    }
+                    Some((bt, _, _)) => tb < bt,
+                };
+                if dma_first {
                     self.dma_beat();
                     continue;
                 }

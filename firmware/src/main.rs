@@ -93,8 +93,9 @@ extern "C" fn main_core(core: u32) -> u32 {
     print(" (f32: ");
     print_u32(sf as u32);
     print(")\n");
-    // f32 has a 24-bit significand: the float sum is exact up to 2^24 and close beyond.
-    let close = (sf - expected as f32).abs() <= expected as f32 * 1e-6;
+    // f32 has a 24-bit significand: the float sum is exact up to 2^24 and then accumulates
+    // rounding errors of at most n/2 ulp, under 1e-4 relative for n = 1000.
+    let close = (sf - expected as f32).abs() <= expected as f32 * 1e-4;
     exit(if si == expected && close { 0 } else { 1 })
 }
 

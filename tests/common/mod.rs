@@ -34,6 +34,11 @@ fn repo() -> &'static Path {
 /// Assemble `source` (with tests/programs/macros.inc prepended) and link it at 0x80000000 with
 /// tests/programs/link.ld; returns the ELF path under the test's temporary directory.
 pub fn assemble(name: &str, source: &str, attrs: &str) -> PathBuf {
+    assemble_linked(name, source, attrs, "link.ld")
+}
+
+/// As [`assemble`], with another linker script of tests/programs (e.g. `link_l2.ld`).
+pub fn assemble_linked(name: &str, source: &str, attrs: &str, script: &str) -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("programs");
     std::fs::create_dir_all(&dir).unwrap();
     let macros = std::fs::read_to_string(repo().join("tests/programs/macros.inc")).unwrap();
@@ -65,7 +70,7 @@ pub fn assemble(name: &str, source: &str, attrs: &str) -> PathBuf {
     );
     let out = Command::new(llvm_bin("rust-lld"))
         .args(["-flavor", "gnu", "-T"])
-        .arg(repo().join("tests/programs/link.ld"))
+        .arg(repo().join("tests/programs").join(script))
         .arg(&obj)
         .arg("-o")
         .arg(&elf)

@@ -77,6 +77,8 @@ pub struct Dma {
     queue: VecDeque<Transfer>,
     /// Cycle the engine can start its next beat.
     free: u64,
+    /// Cycle-stamped log of queued and finished transfers, when enabled (tests).
+    pub log: Option<Vec<String>>,
     /// Malformed command sequences seen (reported by the machine as errors would be too harsh:
     /// they are counted and the transfer dropped).
     pub rejected: u32,
@@ -90,6 +92,7 @@ impl Dma {
             staging: vec![Staging::default(); cores],
             queue: VecDeque::new(),
             free: 0,
+            log: None,
             rejected: 0,
         }
     }
@@ -130,6 +133,12 @@ impl Dma {
                     let w = std::mem::take(&mut st.words);
                     st.id = None;
                     self.busy |= 1 << id;
+                    if let Some(log) = &mut self.log {
+                        log.push(format!(
+                            "[{now}] core {core} dma queue id {id} len {}",
+                            cmd & 0x1_ffff
+                        ));
+                    }
                     self.queue.push_back(Transfer {
                         id,
                         core: core as u32,
@@ -191,6 +200,9 @@ impl Dma {
         }
         let t = self.queue.pop_front().expect("front exists");
         self.busy &= !(1 << t.id);
+        if let Some(log) = &mut self.log {
+            log.push(format!("[{end}] dma done id {}", t.id));
+        }
         Some(Completion {
             core: t.core,
             id: t.id,
