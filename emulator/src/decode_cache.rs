@@ -1,7 +1,11 @@
 //! The predecoded-instruction cache: each instruction is decoded the first time its address is
 //! executed and kept, per 4 KiB page, as an [`Inst`] ready to execute. A store over a cached
-//! instruction drops it (the bus reports stores into code pages), so self-modifying code stays
+//! instruction drops it (the bus reports stores into code blocks), so self-modifying code stays
 //! correct.
+//!
+//! Pages are found through a flat index by page number (a lazily zeroed 4 MiB table); index 0 is
+//! a page of empty slots shared by every page that holds no decoded code, so a lookup is two array
+//! accesses and one test.
 
 use crate::isa::{self, cause, Exception, Inst};
 use crate::memory::Bus;
@@ -13,7 +17,9 @@ type Page = Box<[Inst; SLOTS]>;
 
 /// Decoded instructions by address (one slot per halfword).
 pub struct DecodeCache {
-    pages: Vec<Option<Page>>,
+    /// Page number -> index in `pages` (0: the shared empty page).
+    index: Vec<u32>,
+    pages: Vec<Page>,
 }
 
 impl Default for DecodeCache {
@@ -25,7 +31,8 @@ impl Default for DecodeCache {
 impl DecodeCache {
     pub fn new() -> DecodeCache {
         DecodeCache {
-            pages: (0..1usize << (32 - PAGE_SHIFT)).map(|_| None).collect(),
+            index: vec![0; 1 << (32 - PAGE_SHIFT)],
+            pages: vec![Box::new([Inst::EMPTY; SLOTS])],
         }
     }
 
@@ -33,20 +40,16 @@ impl DecodeCache {
     /// instruction (with the word in `mtval`) if it does not decode.
     #[inline(always)]
     pub fn get(&mut self, pc: u32, bus: &mut Bus) -> Result<&Inst, Exception> {
-        let page = (pc >> PAGE_SHIFT) as usize;
+        let p = self.index[(pc >> PAGE_SHIFT) as usize] as usize;
         let slot = ((pc >> 1) as usize) & (SLOTS - 1);
-        let cached = matches!(&self.pages[page], Some(p) if p[slot].len != 0);
-        if !cached {
-            self.fill(pc, bus)?;
+        if self.pages[p][slot].len != 0 {
+            return Ok(&self.pages[p][slot]);
         }
-        match &self.pages[page] {
-            Some(p) => Ok(&p[slot]),
-            None => unreachable!("fill created the page"),
-        }
+        self.fill(pc, bus)
     }
 
     #[cold]
-    fn fill(&mut self, pc: u32, bus: &mut Bus) -> Result<(), Exception> {
+    fn fill(&mut self, pc: u32, bus: &mut Bus) -> Result<&Inst, Exception> {
         let word = bus.fetch(pc).map_err(|f| Exception {
             cause: cause::FETCH_ACCESS,
             tval: f.addr,
@@ -57,10 +60,14 @@ impl DecodeCache {
         })?;
         bus.mark_code(pc);
         bus.mark_code(pc.wrapping_add(inst.len as u32 - 1));
-        let page = self.pages[(pc >> PAGE_SHIFT) as usize]
-            .get_or_insert_with(|| Box::new([Inst::EMPTY; SLOTS]));
-        page[((pc >> 1) as usize) & (SLOTS - 1)] = inst;
-        Ok(())
+        let page = (pc >> PAGE_SHIFT) as usize;
+        if self.index[page] == 0 {
+            self.index[page] = self.pages.len() as u32;
+            self.pages.push(Box::new([Inst::EMPTY; SLOTS]));
+        }
+        let slot = &mut self.pages[self.index[page] as usize][((pc >> 1) as usize) & (SLOTS - 1)];
+        *slot = inst;
+        Ok(slot)
     }
 
     /// Drop the cached instructions that a 1- to 4-byte store at `addr` overwrote: those starting
@@ -68,8 +75,9 @@ impl DecodeCache {
     pub fn invalidate(&mut self, addr: u32) {
         let start = (addr & !1).wrapping_sub(2);
         for a in (0..4).map(|k| start.wrapping_add(2 * k)) {
-            if let Some(p) = &mut self.pages[(a >> PAGE_SHIFT) as usize] {
-                p[((a >> 1) as usize) & (SLOTS - 1)] = Inst::EMPTY;
+            let p = self.index[(a >> PAGE_SHIFT) as usize] as usize;
+            if p != 0 {
+                self.pages[p][((a >> 1) as usize) & (SLOTS - 1)] = Inst::EMPTY;
             }
         }
     }

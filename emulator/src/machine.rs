@@ -106,6 +106,9 @@ impl Machine {
 
     /// Run to the end. With a tracer, one line per instruction goes to it.
     pub fn run(&mut self, mut trace: Option<&mut Tracer>) -> Outcome {
+        if let Some(t) = self.timing.as_mut() {
+            t.trace = trace.is_some();
+        }
         let exit = if self.timing.is_some() {
             self.run_timed(&mut trace)
         } else {
@@ -149,28 +152,28 @@ impl Machine {
             any_awake = true;
             self.bus.core = c as u32;
             let quantum = if single { 4096 } else { QUANTUM };
-            for _ in 0..quantum {
-                let h = &mut self.harts[c];
-                h.cycle += 1;
-                h.counters.cycles = h.cycle;
-                self.bus.now = h.cycle;
-                let step = match trace {
-                    Some(t) => {
+            let step = match trace {
+                Some(t) => {
+                    let mut last = Step::Ran;
+                    for _ in 0..quantum {
+                        let h = &mut self.harts[c];
+                        h.cycle += 1;
+                        self.bus.now += 1;
                         let before = self.harts[c].clone();
-                        let s = self.step(c, None);
+                        last = self.step(c, None);
                         t.instruction(&before, &self.harts[c], &mut self.bus, None);
-                        s
+                        if !matches!(last, Step::Ran) {
+                            break;
+                        }
                     }
-                    None => self.step(c, None),
-                };
-                match step {
-                    Step::Ran => {}
-                    Step::Slept => {
-                        self.asleep[c] = true;
-                        break;
-                    }
-                    Step::Stopped(e) => return Some(e),
+                    last
                 }
+                None => self.run_quantum(c, quantum),
+            };
+            match step {
+                Step::Ran => {}
+                Step::Slept => self.asleep[c] = true,
+                Step::Stopped(e) => return Some(e),
             }
             if self.harts[c].cycle >= self.max_cycles {
                 return Some(Exit::MaxCycles(self.max_cycles));
@@ -180,6 +183,73 @@ impl Machine {
             return Some(self.deadlock());
         }
         None
+    }
+
+    /// Functional mode, no trace: up to `n` instructions on core `c` in a tight loop over split
+    /// borrows of the hart, the bus and the cache; anything but straight execution and jumps
+    /// (system instructions, divides, traps, bus attention) leaves it for the general path.
+    #[inline(never)]
+    fn run_quantum(&mut self, c: usize, n: u64) -> Step {
+        /// Why the tight loop stopped.
+        enum Exit {
+            Done,
+            Slow,
+            Trap(Exception),
+            Attend(u8),
+        }
+        let mut k = 0;
+        loop {
+            let exit = {
+                let h = &mut self.harts[c];
+                let bus = &mut self.bus;
+                let cache = &mut self.cache;
+                let mut exit = Exit::Done;
+                while k < n {
+                    let Ok(inst) = cache.get(h.pc, bus) else {
+                        exit = Exit::Slow;
+                        break;
+                    };
+                    if matches!(inst.class, Class::System | Class::Div) {
+                        exit = Exit::Slow;
+                        break;
+                    }
+                    k += 1;
+                    h.cycle += 1;
+                    bus.now += 1;
+                    match (inst.exec)(h, inst, bus) {
+                        Next::Seq | Next::Sleep => h.pc = h.pc.wrapping_add(inst.len as u32),
+                        Next::Jump(t) => h.pc = t,
+                        Next::Trap(e) => {
+                            exit = Exit::Trap(e);
+                            break;
+                        }
+                    }
+                    h.instret += 1;
+                    if bus.attention() {
+                        exit = Exit::Attend(inst.regs.dst[0]);
+                        break;
+                    }
+                }
+                exit
+            };
+            let step = match exit {
+                Exit::Done => return Step::Ran,
+                Exit::Slow => {
+                    k += 1;
+                    self.harts[c].cycle += 1;
+                    self.bus.now += 1;
+                    self.step(c, None)
+                }
+                Exit::Trap(e) => self.trap(c, e),
+                Exit::Attend(dst) => match self.attend(c, dst) {
+                    Step::Ran if self.asleep[c] => Step::Slept,
+                    s => s,
+                },
+            };
+            if !matches!(step, Step::Ran) {
+                return step;
+            }
+        }
     }
 
     fn deadlock(&self) -> Exit {
@@ -232,8 +302,13 @@ impl Machine {
                 return self.deadlock();
             };
             self.rr = (c + 1) % n;
+            let limit = second.min(self.max_cycles.saturating_add(1));
             loop {
-                let step = self.step_timed(c, trace);
+                let step = if trace.is_none() {
+                    self.run_timed_until(c, limit)
+                } else {
+                    self.step_timed(c, trace)
+                };
                 match step {
                     Step::Ran => {}
                     Step::Slept => {
@@ -249,6 +324,98 @@ impl Machine {
                 if t >= second {
                     break;
                 }
+            }
+        }
+    }
+
+    /// Timing mode, no trace: run core `c` for at least one instruction and then while its clock
+    /// is below `limit`, in a tight loop over split borrows; system instructions, traps and bus
+    /// attention take the general step.
+    #[inline(never)]
+    fn run_timed_until(&mut self, c: usize, limit: u64) -> Step {
+        enum Exit {
+            Done,
+            Slow,
+            Attend(u8),
+        }
+        loop {
+            let exit = {
+                let h = &mut self.harts[c];
+                let bus = &mut self.bus;
+                let cache = &mut self.cache;
+                let timing = self.timing.as_mut().expect("timing mode");
+                bus.core = c as u32;
+                let mut exit = Exit::Done;
+                let mut first = true;
+                while first || timing.cores[c].time < limit {
+                    first = false;
+                    let now = timing.cores[c].time;
+                    let pc = h.pc;
+                    let Ok(inst) = cache.get(pc, bus) else {
+                        exit = Exit::Slow;
+                        break;
+                    };
+                    if inst.class == Class::System {
+                        exit = Exit::Slow;
+                        break;
+                    }
+                    h.cycle = now;
+                    bus.now = now;
+                    let divisor = if inst.class == Class::Div {
+                        h.x(inst.rs2)
+                    } else {
+                        0
+                    };
+                    let taken = match (inst.exec)(h, inst, bus) {
+                        Next::Seq | Next::Sleep => {
+                            h.pc = pc.wrapping_add(inst.len as u32);
+                            false
+                        }
+                        Next::Jump(t) => {
+                            h.pc = t;
+                            true
+                        }
+                        Next::Trap(e) => {
+                            // Undo nothing: the trap is taken by the general path's handler.
+                            h.pc = pc;
+                            let _ = e;
+                            exit = Exit::Slow;
+                            break;
+                        }
+                    };
+                    h.instret += 1;
+                    let ex = Executed {
+                        pc,
+                        retired: true,
+                        taken,
+                        misaligned_target: taken
+                            && h.pc & 2 != 0
+                            && bus.fetch(h.pc).is_ok_and(|w| w & 3 == 3),
+                        access: Some(bus.last_access),
+                        divisor,
+                    };
+                    timing.account(c, inst, &ex, &mut h.counters);
+                    h.cycle = timing.cores[c].time;
+                    if bus.attention() {
+                        exit = Exit::Attend(inst.regs.dst[0]);
+                        break;
+                    }
+                }
+                exit
+            };
+            let step = match exit {
+                Exit::Done => return Step::Ran,
+                Exit::Slow => self.step_timed(c, &mut None),
+                Exit::Attend(dst) => match self.attend(c, dst) {
+                    Step::Ran if self.asleep[c] => Step::Slept,
+                    s => s,
+                },
+            };
+            if !matches!(step, Step::Ran) {
+                return step;
+            }
+            if self.core_time(c) >= limit {
+                return Step::Ran;
             }
         }
     }
@@ -335,16 +502,18 @@ impl Machine {
                     ex.misaligned_target =
                         h.pc & 2 != 0 && self.bus.fetch(h.pc).is_ok_and(|w| w & 3 == 3);
                 }
-                Some(timing.account(c, inst, &ex, &mut h.counters))
+                timing.account(c, inst, &ex, &mut h.counters);
+                true
             }
             _ => {
                 timing.trap(c, &mut h.counters);
-                None
+                false
             }
         };
         h.cycle = timing.cores[c].time;
         if let (Some(t), Some(b)) = (trace.as_mut(), before) {
-            t.instruction(&b, &self.harts[c], &mut self.bus, issued.map(|i| (c, i)));
+            let issue = issued.then_some((c, timing.last));
+            t.instruction(&b, &self.harts[c], &mut self.bus, issue);
         }
         step
     }

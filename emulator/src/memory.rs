@@ -15,7 +15,7 @@
 //! end-of-computation register, asks the run to stop (see [`Stop`]). Bytes stored to the console
 //! register are collected as the program's output.
 //!
-//! The bus also tracks which 4 KiB pages hold predecoded code and reports stores into them (the run
+//! The bus also tracks which 64-byte blocks hold predecoded code and reports stores into them (the run
 //! loop reads [`Bus::pop_dirty_code`] and drops the cached instructions at those addresses), so
 //! self-modifying code stays correct while data that shares a page with code costs little.
 
@@ -77,7 +77,9 @@ pub struct Fault {
     pub addr: u32,
 }
 
-const PAGE_SHIFT: u32 = 12;
+/// Granularity of the code-tracking bitmap: 64-byte blocks, so data next to code rarely looks
+/// like a code write.
+const CODE_BLOCK_SHIFT: u32 = 6;
 
 /// The shared bus of the cluster.
 #[derive(Debug)]
@@ -112,7 +114,8 @@ pub struct Bus {
     /// The icache-control flush register was written.
     pub icache_flush: bool,
     ctrl: [u32; CTRL_WORDS],
-    /// One bit per 4 KiB page of the address space: the page holds predecoded code.
+    /// One bit per 64-byte block of the address space: the block holds predecoded code (a lazily
+    /// zeroed 8 MiB bitmap).
     code_pages: Vec<u64>,
     dirty_code: Vec<u32>,
     /// LR/SC reservations: (hart id, word address). A store to a reserved word clears them.
@@ -178,7 +181,7 @@ impl Bus {
             sleep_request: false,
             icache_flush: false,
             ctrl: [0; CTRL_WORDS],
-            code_pages: vec![0; 1 << (32 - PAGE_SHIFT - 6)],
+            code_pages: vec![0; 1 << (32 - CODE_BLOCK_SHIFT - 6)],
             dirty_code: Vec::new(),
             reservations: Vec::new(),
         }
@@ -363,15 +366,15 @@ impl Bus {
         held
     }
 
-    /// Mark the page holding `addr` as holding predecoded code.
+    /// Mark the 64-byte block holding `addr` as holding predecoded code.
     pub fn mark_code(&mut self, addr: u32) {
-        let p = (addr >> PAGE_SHIFT) as usize;
+        let p = (addr >> CODE_BLOCK_SHIFT) as usize;
         self.code_pages[p >> 6] |= 1 << (p & 63);
     }
 
     #[inline(always)]
     fn note_code_write(&mut self, addr: u32) {
-        let p = (addr >> PAGE_SHIFT) as usize;
+        let p = (addr >> CODE_BLOCK_SHIFT) as usize;
         if self.code_pages[p >> 6] & (1u64 << (p & 63)) != 0 {
             self.dirty_code.push(addr);
             self.attention = true;
@@ -395,7 +398,7 @@ impl Bus {
         self.attention = false;
     }
 
-    /// Take one address written, since the last call, in a page that holds predecoded code.
+    /// Take one address written, since the last call, in a block that holds predecoded code.
     #[inline(always)]
     pub fn pop_dirty_code(&mut self) -> Option<u32> {
         self.dirty_code.pop()
@@ -557,6 +560,11 @@ mod tests {
         b.store(map::L1_BASE + 0x20, 4, 0).unwrap();
         assert_eq!(b.pop_dirty_code(), Some(map::L1_BASE + 0x20));
         assert!(b.pop_dirty_code().is_none());
+        b.store(map::L1_BASE + 0x40, 4, 0).unwrap();
+        assert!(
+            b.pop_dirty_code().is_none(),
+            "the next 64-byte block holds no code"
+        );
         b.store(map::L1_BASE + 0x1000, 4, 0).unwrap();
         assert!(b.pop_dirty_code().is_none());
     }

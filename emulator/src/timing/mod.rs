@@ -130,6 +130,10 @@ pub struct ClusterTiming {
     fpu: Banks,
     fdiv: Banks,
     pub icache: ICache,
+    /// Issue information of the last accounted instruction (kept only with `trace`).
+    pub last: Issued,
+    /// Keep [`ClusterTiming::last`] up to date (timing traces).
+    pub trace: bool,
 }
 
 impl ClusterTiming {
@@ -147,6 +151,13 @@ impl ClusterTiming {
                 cl::ICACHE_LINE,
                 cl::ICACHE_REFILL,
             ),
+            last: Issued {
+                issue: 0,
+                stall: 0,
+                cause: "",
+                next: 0,
+            },
+            trace: false,
         }
     }
 
@@ -170,11 +181,18 @@ impl ClusterTiming {
         }
     }
 
-    /// Account one executed instruction on core `c`; updates its clock and `counters` and says
-    /// when it issued and why it waited (for timing traces).
-    pub fn account(&mut self, c: usize, inst: &Inst, ex: &Executed, k: &mut Counters) -> Issued {
+    /// Account one executed instruction on core `c`; updates its clock and `counters`, and
+    /// records in [`ClusterTiming::last`] when it issued and why it waited (for timing traces).
+    #[inline]
+    pub fn account(&mut self, c: usize, inst: &Inst, ex: &Executed, k: &mut Counters) {
         let start = self.cores[c].time;
-        let t = self.fetch(c, ex.pc, inst.len, start, k);
+        let last_byte = ex.pc + inst.len as u32 - 1;
+        let line = self.cores[c].fetch_line;
+        let t = if ex.pc >> 4 == line && last_byte >> 4 == line {
+            start
+        } else {
+            self.fetch(c, ex.pc, inst.len, start, k)
+        };
         let core = &self.cores[c];
         // Operands.
         let mut issue = t;
@@ -310,8 +328,9 @@ impl ClusterTiming {
         }
         core.prev_dst = inst.regs.dst;
         core.time = next;
-        k.cycles = next;
-        k.instructions += 1;
+        if !self.trace {
+            return;
+        }
         let cause = if t > start {
             "icache"
         } else {
@@ -323,18 +342,25 @@ impl ClusterTiming {
                 (true, Producer::Alu) => "dep",
             }
         };
-        Issued {
+        self.last = Issued {
             issue,
             stall: issue - start,
             cause,
             next,
-        }
+        };
     }
 
     /// Instruction fetch at cycle `t`: code in L2 goes through the instruction cache. Returns
     /// the cycle the instruction is available.
+    #[inline(never)]
     fn fetch(&mut self, c: usize, pc: u32, len: u8, mut t: u64, k: &mut Counters) -> u64 {
         if target(pc) != Target::L2 {
+            // Uncached code (TCDM, test RAM): remember the line so the next fetch skips this.
+            self.cores[c].fetch_line = if pc >> 4 == (pc + len as u32 - 1) >> 4 {
+                pc >> 4
+            } else {
+                u32::MAX
+            };
             return t;
         }
         for a in [pc, pc + len as u32 - 1] {
@@ -359,7 +385,6 @@ impl ClusterTiming {
         if wake > core.time {
             k.sleep += wake - core.time;
             core.time = wake;
-            k.cycles = wake;
         }
         // The fetch stream restarts after a sleep.
         core.fetch_line = u32::MAX;
@@ -380,9 +405,8 @@ impl ClusterTiming {
 
     /// A trap redirects the fetch: it costs a jump (EST: as a taken jump to `mtvec`).
     pub fn trap(&mut self, c: usize, k: &mut Counters) {
-        let core = &mut self.cores[c];
-        core.time += pl::JUMP;
-        k.cycles = core.time;
+        let _ = k;
+        self.cores[c].time += pl::JUMP;
     }
 }
 
