@@ -1,3 +1,9 @@
 //! no_std Monte Carlo Localization kernels (motion, observation, resampling, pose).
-//! The kernels arrive with the kernel issue; this crate is the placeholder of the workspace layout.
 #![no_std]
+
+#[cfg(test)]
+extern crate std;
+
+pub mod f16;
+pub mod math;
+pub mod rng;
