@@ -4,6 +4,10 @@
 #[cfg(test)]
 extern crate std;
 
+pub mod edt;
 pub mod f16;
+pub mod map;
 pub mod math;
+pub mod particles;
+pub mod partition;
 pub mod rng;

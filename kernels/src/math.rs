@@ -44,6 +44,29 @@ pub fn round_nearest(x: f32) -> f32 {
     (x + ROUND_MAGIC) - ROUND_MAGIC
 }
 
+/// Truncate toward zero to i32 with the rounding of `fcvt.w.s ..., rtz` (no `roundf` call).
+///
+/// Values beyond the i32 range saturate on every platform. NaN gives 0 on the host (`as i32`)
+/// and 2^31 - 1 on riscv32 (the bare instruction, which saves the NaN fix-up `as` would add):
+/// callers must treat both as "out of range", as the map lookup does.
+#[inline(always)]
+pub fn trunc_i32(x: f32) -> i32 {
+    #[cfg(target_arch = "riscv32")]
+    {
+        let r: i32;
+        // SAFETY: a pure F-extension conversion on registers.
+        unsafe {
+            core::arch::asm!("fcvt.w.s {0}, {1}, rtz", out(reg) r, in(freg) x,
+                options(pure, nomem, nostack));
+        }
+        r
+    }
+    #[cfg(not(target_arch = "riscv32"))]
+    {
+        x as i32
+    }
+}
+
 /// Select `a` if `cond`, else `b`, on the bit patterns and without a branch.
 #[inline(always)]
 fn select_bits(cond: bool, a: u32, b: u32) -> u32 {
