@@ -11,8 +11,8 @@
 //! The distance map stores, per cell, the distance in metres from the cell centre to the
 //! nearest occupied cell centre, truncated at `r_max`, either as f32 or quantized to u8
 //! (0..=255 for 0..=r_max; [`DistanceCell`]). Points outside the map read `r_max`: the storage
-//! has one extra cell after the grid holding `r_max`, and the lookup selects that index instead
-//! of branching.
+//! has one extra cell after the grid holding `r_max`, and the lookup selects that index, so
+//! there is no separate "outside" path.
 
 use crate::math::trunc_i32;
 
@@ -304,6 +304,8 @@ impl<'a, C: DistanceCell> DistanceMap<'a, C> {
         let iy = trunc_i32(gy).wrapping_sub(1) as u32;
         let inside = (ix < w) & (iy < self.geometry.height);
         let idx = iy.wrapping_mul(w).wrapping_add(ix) as usize;
+        // On rv32 (no conditional move) LLVM turns this select, and any mask trick written in
+        // its place, into one short forward branch: about 3 cycles per beam.
         if inside {
             idx
         } else {

@@ -107,7 +107,8 @@ pub fn sincos(x: f32) -> (f32, f32) {
     let qf = round_nearest(x * core::f32::consts::FRAC_2_PI);
     let r = ((x - qf * DP1) - qf * DP2) - qf * DP3;
     let (s, c) = sincos_poly(r);
-    quadrant(qf as i32 as u32, s, c)
+    // qf is integral and small: the bare truncating conversion is exact.
+    quadrant(trunc_i32(qf) as u32, s, c)
 }
 
 /// Sine and cosine of the angle `t * 2 pi / 65536` for a 16-bit `t` (higher bits ignored):
@@ -165,8 +166,8 @@ pub fn exp(x: f32) -> f32 {
     p = p * r + 1.666_666_5e-1;
     p = p * r + 0.5;
     let p = p * z + r + 1.0;
-    let n = nf as i32;
-    // n is in [-126, 127]: 2^n is a normal f32.
+    // nf is integral and in [-126, 127] (the input was clamped): 2^n is a normal f32.
+    let n = trunc_i32(nf);
     p * f32::from_bits(((n + 127) as u32) << 23)
 }
 

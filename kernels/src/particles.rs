@@ -14,7 +14,7 @@
 //! the state ([`SoaBuffers`], [`AosBuffers`]): it reads the front set and writes the back set,
 //! then the two swap.
 
-use crate::f16::F16;
+use crate::fp16::F16;
 
 /// A storage scalar of the particle state: f32 or f16. Arithmetic is always f32.
 pub trait Real: Copy + Default + PartialEq + core::fmt::Debug {

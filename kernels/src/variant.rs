@@ -6,7 +6,7 @@
 //! | `fp32qm` | f32 | u8 quantized over [0, r_max] | 32 | 2 |
 //! | `fp16qm` | f16 (arithmetic in f32) | u8 | 16 | 2 |
 
-use crate::f16::F16;
+use crate::fp16::F16;
 use crate::map::DistanceCell;
 use crate::particles::Real;
 

@@ -250,7 +250,7 @@ fn fp16qm_is_partition_invariant() {
     // fp16 state really is rounded to f16.
     for p in bits.chunks(4) {
         let x = f32::from_bits(p[0]);
-        assert_eq!(kernels::f16::F16::from_f32(x).to_f32(), x);
+        assert_eq!(kernels::fp16::F16::from_f32(x).to_f32(), x);
     }
 }
 
