@@ -5,6 +5,14 @@
 //! | `fp32` | f32 | f32 | 32 | 5 (occupancy + f32 EDT) |
 //! | `fp32qm` | f32 | u8 quantized over [0, r_max] | 32 | 2 |
 //! | `fp16qm` | f16 (arithmetic in f32) | u8 | 16 | 2 |
+//!
+//! f16 ranges, for the record: positions keep 10 significant bits (8 mm steps between 8 and
+//! 16 m), yaw 0.002 rad near pi. Weights are 1 after every resampling and multiplied by the
+//! likelihood, at least exp(-K r_max^2 / (2 sigma_obs^2)) per update: with the defaults
+//! (sigma_obs = 2 m, r_max = 1.5 m) that is exp(-4.5) for K = 16 beams and exp(-9) = 1.2e-4 for
+//! K = 32, above the smallest normal f16 (6.1e-5). More beams or a sharper sigma_obs push weights
+//! into f16 subnormals (down to 6e-8) and then to zero; an all-zero set resamples as the identity
+//! ([`crate::resampling::Plan::degenerate`]).
 
 use crate::fp16::F16;
 use crate::map::DistanceCell;
