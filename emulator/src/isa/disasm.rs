@@ -12,6 +12,7 @@
 //! | `{uimm}` | `imm` as an unsigned decimal |
 //! | `{hi20}` | `imm >> 12` as an unsigned decimal (lui, auipc) |
 //! | `{rm}` | `, rne` … `, rmm`, `, dyn`: the rounding mode |
+//! | `{rmlegacy}` | like `{rm}`, but nothing for `rne` (LLVM's `frmarglegacy`, used by exact widening conversions) |
 //! | `{rmimm}` | the second small immediate kept in `rm`, decimal |
 //! | `{rmsimm}` | `rm` as a signed (`i8`) decimal: the compare immediate of `cv.beqimm`/`cv.bneimm` |
 //! | `{csr}` | CSR by name, or its number |
@@ -65,6 +66,11 @@ pub fn render(e: &Encoding, i: &Inst) -> String {
                 out.push_str(", ");
                 out.push_str(RM[i.rm as usize & 7]);
             }
+            "rmlegacy" if i.rm & 7 != 0 => {
+                out.push_str(", ");
+                out.push_str(RM[i.rm as usize & 7]);
+            }
+            "rmlegacy" => {}
             "rmimm" => out.push_str(&i.rm.to_string()),
             "rmsimm" => out.push_str(&(i.rm as i8).to_string()),
             "csr" => {
