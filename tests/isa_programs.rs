@@ -191,3 +191,11 @@ fn xcvsimd() {
 fn c_extension() {
     check("c");
 }
+
+/// Every RV32F instruction, rounding mode, exception flag and special value, expected bits
+/// worked out from IEEE 754 and the unprivileged spec chapter 11.
+#[test]
+fn f() {
+    check_without_c("f");
+    check("f");
+}
