@@ -199,3 +199,11 @@ fn f() {
     check_without_c("f");
     check("f");
 }
+
+/// Every Zfh instruction, rounding mode, exception flag and special value, NaN boxing of half
+/// operands, expected bits worked out from IEEE 754 binary16 and the F, D and Zfh chapters.
+#[test]
+fn zfh() {
+    check_without_c("zfh");
+    check("zfh");
+}
