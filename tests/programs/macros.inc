@@ -2,11 +2,23 @@
 # (riscv-tests' test_macros.h, written anew for this project): `gp` holds the number of the
 # current test; a failed check writes (gp << 1) | 1 to `tohost`, the end writes 1.
 # The harness (tests/common/mod.rs) prepends this file to every program.
+#
+# With the symbol QEMU_VIRT defined before this file (`.set QEMU_VIRT, 1`), the same program is
+# built for QEMU's `virt` machine instead (tools/compare_qemu.sh): pass and fail go to the SiFive
+# test device at 0x100000 (0x5555 = pass, (code << 16) | 0x3333 = fail with exit status `code`), the
+# start-up code enables the FPU (mstatus.FS) and installs a trap handler that exits with status 255.
+# Only the start-up and exit code differ; the code in between is assembled byte for byte the same.
 
 .macro RVTEST_CODE_BEGIN
     .section .text.init, "ax"
     .globl _start
 _start:
+.ifdef QEMU_VIRT
+    la t0, qemu_trap
+    csrw mtvec, t0
+    li t0, 0x2000
+    csrs mstatus, t0
+.endif
     li gp, 0
 .endm
 
@@ -39,8 +51,13 @@ _start:
 .endm
 
 .macro RVTEST_PASS
+.ifdef QEMU_VIRT
+    li t0, 0x5555
+    li t1, 0x100000
+.else
     li t0, 1
     la t1, tohost
+.endif
     sw t0, 0(t1)
 1:  j 1b
 .endm
@@ -49,9 +66,24 @@ _start:
 fail:
     slli gp, gp, 1
     ori gp, gp, 1
+.ifdef QEMU_VIRT
+    slli gp, gp, 16
+    li t0, 0x3333
+    or gp, gp, t0
+    li t1, 0x100000
+.else
     la t1, tohost
+.endif
     sw gp, 0(t1)
 2:  j 2b
+.ifdef QEMU_VIRT
+    .balign 4
+qemu_trap:
+    li t0, 0xff3333
+    li t1, 0x100000
+    sw t0, 0(t1)
+3:  j 3b
+.endif
 .endm
 
 .macro RVTEST_DATA_BEGIN
