@@ -1,6 +1,8 @@
 //! Emulator speed: emulated instructions per second on one host thread, functional model, on a
 //! compute-heavy program (benches/programs/mips.s: integer, multiply, loads/stores, float, branches).
-//! Criterion reports the throughput in "elements" = emulated instructions.
+//! Criterion reports the throughput in "elements" = emulated instructions. The integer-only variant
+//! of the program (`INT_ONLY`: the loop's float instructions replaced by integer ones) runs first.
+//! tools/compare_qemu.sh times the same program against QEMU.
 //!
 //! Run: `cargo bench --bench emulator_mips`
 
@@ -10,12 +12,12 @@ mod common;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use emulator::{Config, Machine, Program};
 
-fn mips(c: &mut Criterion) {
+fn bench(c: &mut Criterion, name: &str, defines: &str) {
     let src = std::fs::read_to_string(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs/mips.s"),
     )
     .unwrap();
-    let elf = common::assemble("bench_mips", &src, common::ALL_ATTRS);
+    let elf = common::assemble(name, &format!("{defines}{src}"), common::ALL_ATTRS);
     let program = Program::parse(&std::fs::read(elf).unwrap()).unwrap();
     let config = Config::default();
     let mut m = Machine::new(&program, &config).unwrap();
@@ -26,7 +28,7 @@ fn mips(c: &mut Criterion) {
     let mut g = c.benchmark_group("emulator");
     g.sample_size(10);
     g.throughput(Throughput::Elements(instructions));
-    g.bench_function("functional_1core_mips_program", |b| {
+    g.bench_function(format!("functional_1core_{name}_program"), |b| {
         b.iter(|| {
             let mut m = Machine::new(&program, &config).unwrap();
             let o = m.run(None);
@@ -34,6 +36,11 @@ fn mips(c: &mut Criterion) {
         })
     });
     g.finish();
+}
+
+fn mips(c: &mut Criterion) {
+    bench(c, "mips_int", ".set INT_ONLY, 1\n");
+    bench(c, "mips", "");
 }
 
 criterion_group!(benches, mips);

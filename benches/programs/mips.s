@@ -1,12 +1,26 @@
 # Compute-heavy program for the emulator speed benchmark: a loop nest mixing integer arithmetic,
 # multiplies, loads and stores, float multiply/add/fma and branches (values stay normal floats).
+#
+# Assembly-time options (define the symbol before this file, e.g. `.set OUTER, 400000`):
+#   OUTER     outer iterations (default 40000); each runs the 13-instruction inner loop 16 times.
+#   INT_ONLY  integer-only variant: the four float instructions of the loop become integer ones
+#             (flw -> lw, fmul.s -> mul, fmadd.s -> add) so the loop keeps its length and shape.
+# tools/compare_qemu.sh uses them to time the same loop on mclsim and on QEMU.
+.ifndef OUTER
+.set OUTER, 40000
+.endif
 RVTEST_CODE_BEGIN
-    li s0, 40000
+    li s0, OUTER
     la s1, ints
     la s2, floats
+.ifdef INT_ONLY
+    li a7, 3
+    li a6, 0
+.else
     la t0, half
     flw fa2, 0(t0)
     fmv.w.x fa0, zero
+.endif
     li a2, 0
     li a3, 0
 outer:
@@ -20,16 +34,27 @@ inner:
     xor a3, a3, a0
     srli a4, a1, 3
     sw a4, 64(t1)
+.ifdef INT_ONLY
+    lw a5, 0(t2)
+    mul a6, a6, a7
+    add a6, a6, a5
+.else
     flw fa1, 0(t2)
     fmul.s fa0, fa0, fa2
     fmadd.s fa0, fa1, fa1, fa0
+.endif
     addi t1, t1, 4
     addi t2, t2, 4
     addi t0, t0, -1
     bnez t0, inner
     addi s0, s0, -1
     bnez s0, outer
+loop_end:
+.ifdef INT_ONLY
+    sw a6, 0(s2)
+.else
     fsw fa0, 0(s2)
+.endif
     RVTEST_PASS
 RVTEST_CODE_END
 RVTEST_DATA_BEGIN
