@@ -5,6 +5,9 @@
 #   OUTER     outer iterations (default 40000); each runs the 13-instruction inner loop 16 times.
 #   INT_ONLY  integer-only variant: the four float instructions of the loop become integer ones
 #             (flw -> lw, fmul.s -> mul, fmadd.s -> add) so the loop keeps its length and shape.
+#   CODE_PAGE_DATA  leave the data on the code's 4 KiB page (as the program was first written): the
+#             loop's stores then take the emulators' self-modifying-code checks (mclsim's
+#             `attend`, QEMU's not-dirty write path), which real programs do not exercise.
 # tools/compare_qemu.sh uses them to time the same loop on mclsim and on QEMU.
 .ifndef OUTER
 .set OUTER, 40000
@@ -58,6 +61,9 @@ loop_end:
     RVTEST_PASS
 RVTEST_CODE_END
 RVTEST_DATA_BEGIN
+.ifndef CODE_PAGE_DATA
+    .space 4096
+.endif
     .align 4
 half: .float 0.5
 ints: .word 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16
