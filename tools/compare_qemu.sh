@@ -5,14 +5,15 @@
 #   int    benches/programs/mips.s assembled with INT_ONLY (integer, multiply, loads/stores,
 #          branches: runs on mclsim before the F arithmetic lands)
 #   full   benches/programs/mips.s as the criterion bench runs it (with flw, fmul.s, fmadd.s); when
-#          mclsim cannot run it (no F arithmetic yet), the variant is reported as SKIPPED
+#          mclsim cannot run it (no F arithmetic yet), only QEMU is timed and mclsim is reported
+#          as SKIPPED
 #   int-codepage, full-codepage   the same with CODE_PAGE_DATA: the data on the code's 4 KiB page,
 #          so every store of the loop takes both emulators' self-modifying-code checks
 # Environment: RUNS (timed runs per configuration, default 5); N1, N2 (the two outer-loop lengths,
 #   default 40000 and 400000: 8.5 and 85 million instructions); QN1, QN2 (longer lengths for QEMU,
 #   default 400000 and 10000000, since QEMU runs the loop so fast that N2 - N1 takes only a few
 #   times its start-up jitter; QEMU is timed at both pairs); QEMU (default qemu-system-riscv32).
-# Exit status: 0 when every variant was measured, 1 when one was skipped, 2 on an error.
+# Exit status: 0 when every variant was measured on both, 1 when mclsim skipped one, 2 on an error.
 #
 # What it does, per variant:
 #  1. Assembles the program with the Rust toolchain's llc and rust-lld (llvm-tools, as
@@ -147,10 +148,18 @@ mips_of() {
     awk -v d="$1" -v a="$a" -v b="$b" 'BEGIN { printf "%.1f", d / (b - a) / 1e6 }'
 }
 
-# report LABEL INSTRUCTIONS FILE1 FILE2: one result line.
+# report LABEL INSTRUCTIONS FILE1 FILE2: one result line (no MIPS figure when the two medians
+# differ by less than 50 ms, which start-up jitter can swamp).
 report() {
-    printf '%-32s median %7.4f s and %7.4f s (runs: %s) -> %7.1f MIPS\n' "$1" \
-        "$(median <"$3")" "$(median <"$4")" "$(sort -g "$4" | tr '\n' ' ')" "$(mips_of "$2" "$3" "$4")"
+    local a b result
+    a=$(median <"$3")
+    b=$(median <"$4")
+    result=$(awk -v d="$2" -v a="$a" -v b="$b" 'BEGIN {
+        if (b - a < 0.05) printf "(difference under 50 ms: too short to measure)"
+        else printf "%7.1f MIPS", d / (b - a) / 1e6
+    }')
+    printf '%-32s median %7.4f s and %7.4f s (runs: %s) -> %s\n' "$1" "$a" "$b" \
+        "$(sort -g "$4" | tr '\n' ' ')" "$result"
 }
 
 status=0
@@ -175,53 +184,61 @@ for v in "${VARIANTS[@]}"; do
     loop_len=$(echo "$ref" | wc -l)
 
     # 3. The same instruction counts.
-    rm -f "$WORK/mclsim_failure"
-    m2=$(mclsim_instructions "$WORK/$v-mclsim-2.elf")
-    m4=$(mclsim_instructions "$WORK/$v-mclsim-4.elf")
-    if [ -z "$m2" ] || [ -z "$m4" ]; then
-        echo "$v: SKIPPED: mclsim does not run this program: $(cat "$WORK/mclsim_failure" 2>/dev/null)"
-        echo
-        status=1
-        continue
-    fi
     q2=$(qemu_instructions "$WORK/$v-qemu-2.elf")
     q4=$(qemu_instructions "$WORK/$v-qemu-4.elf")
     [ -n "$q2" ] && [ -n "$q4" ] ||
         die "$v: QEMU failed on the short program: $(qemu_cmd "$WORK/$v-qemu-2.elf")"
-    per_outer=$(((m4 - m2) / 2))
-    [ $((q4 - q2)) -eq $((m4 - m2)) ] ||
-        die "$v: instructions per outer iteration differ: mclsim $per_outer, QEMU $(((q4 - q2) / 2))"
-    i1=$(mclsim_instructions "$WORK/$v-mclsim-$N1.elf")
-    i2=$(mclsim_instructions "$WORK/$v-mclsim-$N2.elf")
-    [ -n "$i1" ] && [ -n "$i2" ] || die "$v: mclsim failed on the long program"
-    [ $((i2 - i1)) -eq $(((N2 - N1) * per_outer)) ] ||
-        die "$v: mclsim's instruction counts do not scale with OUTER"
-    echo "$v: loop of $loop_len instructions (outer..loop_end), byte-identical in every build;" \
-        "$per_outer instructions per outer iteration on both emulators" \
-        "(short runs, OUTER 2 and 4: mclsim $m2 and $m4, QEMU $q2 and $q4 from the entry point on; the start-up and exit code differ)"
-    echo "$v: mclsim retires $i1 and $i2 instructions for OUTER = $N1 and $N2"
+    per_outer=$(((q4 - q2) / 2))
+    rm -f "$WORK/mclsim_failure"
+    m2=$(mclsim_instructions "$WORK/$v-mclsim-2.elf")
+    m4=$(mclsim_instructions "$WORK/$v-mclsim-4.elf")
+    mclsim_ok=1
+    if [ -z "$m2" ] || [ -z "$m4" ]; then
+        echo "$v: mclsim SKIPPED: it does not run this program: $(cat "$WORK/mclsim_failure" 2>/dev/null)"
+        echo "$v: loop of $loop_len instructions (outer..loop_end); $per_outer instructions per outer" \
+            "iteration on QEMU (short runs, OUTER 2 and 4: $q2 and $q4 from the entry point on)"
+        mclsim_ok=0
+        status=1
+    else
+        [ $((q4 - q2)) -eq $((m4 - m2)) ] ||
+            die "$v: instructions per outer iteration differ: mclsim $(((m4 - m2) / 2)), QEMU $per_outer"
+        i1=$(mclsim_instructions "$WORK/$v-mclsim-$N1.elf")
+        i2=$(mclsim_instructions "$WORK/$v-mclsim-$N2.elf")
+        [ -n "$i1" ] && [ -n "$i2" ] || die "$v: mclsim failed on the long program"
+        [ $((i2 - i1)) -eq $(((N2 - N1) * per_outer)) ] ||
+            die "$v: mclsim's instruction counts do not scale with OUTER"
+        echo "$v: loop of $loop_len instructions (outer..loop_end), byte-identical in every build;" \
+            "$per_outer instructions per outer iteration on both emulators (short runs, OUTER 2 and 4:" \
+            "mclsim $m2 and $m4, QEMU $q2 and $q4 from the entry point on; the start-up and exit code differ)"
+        echo "$v: mclsim retires $i1 and $i2 instructions for OUTER = $N1 and $N2"
+    fi
 
     # 4. Timing, interleaved.
     for r in $(seq "$RUNS"); do
-        for n in "$N1" "$N2"; do
-            time_run "$MCLSIM" run --max-cycles 100000000000 "$WORK/$v-mclsim-$n.elf" \
-                >>"$WORK/t-$v-mclsim-$n" || die "$v: mclsim run failed"
-        done
+        if [ $mclsim_ok = 1 ]; then
+            for n in "$N1" "$N2"; do
+                time_run "$MCLSIM" run --max-cycles 100000000000 "$WORK/$v-mclsim-$n.elf" \
+                    >>"$WORK/t-$v-mclsim-$n" || die "$v: mclsim run failed"
+            done
+        fi
         for n in $(printf '%s\n' "$N1" "$N2" "$QN1" "$QN2" | sort -nu); do
             time_run timeout 600 $(qemu_cmd "$WORK/$v-qemu-$n.elf") >>"$WORK/t-$v-qemu-$n" ||
                 die "$v: QEMU run failed: $(qemu_cmd "$WORK/$v-qemu-$n.elf")"
         done
     done
-    report "$v: mclsim, OUTER $N1/$N2" $((i2 - i1)) "$WORK/t-$v-mclsim-$N1" "$WORK/t-$v-mclsim-$N2"
-    report "$v: QEMU, OUTER $N1/$N2" $((i2 - i1)) "$WORK/t-$v-qemu-$N1" "$WORK/t-$v-qemu-$N2"
+    d=$(((N2 - N1) * per_outer))
     dq=$(((QN2 - QN1) * per_outer))
+    [ $mclsim_ok = 1 ] && report "$v: mclsim, OUTER $N1/$N2" $d "$WORK/t-$v-mclsim-$N1" "$WORK/t-$v-mclsim-$N2"
+    report "$v: QEMU, OUTER $N1/$N2" $d "$WORK/t-$v-qemu-$N1" "$WORK/t-$v-qemu-$N2"
     report "$v: QEMU, OUTER $QN1/$QN2" $dq "$WORK/t-$v-qemu-$QN1" "$WORK/t-$v-qemu-$QN2"
-    m=$(mips_of $((i2 - i1)) "$WORK/t-$v-mclsim-$N1" "$WORK/t-$v-mclsim-$N2")
-    q=$(mips_of $dq "$WORK/t-$v-qemu-$QN1" "$WORK/t-$v-qemu-$QN2")
-    awk -v v="$v" -v m="$m" -v q="$q" 'BEGIN {
-        printf "%s: mclsim %.1f MIPS, QEMU %.1f MIPS: mclsim / QEMU = %.3f (%s)\n", v, m, q, m / q,
-            (m >= q ? "mclsim faster" : "QEMU faster")
-    }'
+    if [ $mclsim_ok = 1 ]; then
+        m=$(mips_of $d "$WORK/t-$v-mclsim-$N1" "$WORK/t-$v-mclsim-$N2")
+        q=$(mips_of $dq "$WORK/t-$v-qemu-$QN1" "$WORK/t-$v-qemu-$QN2")
+        awk -v v="$v" -v m="$m" -v q="$q" 'BEGIN {
+            printf "%s: mclsim %.1f MIPS, QEMU %.1f MIPS: mclsim / QEMU = %.3f (%s)\n", v, m, q, m / q,
+                (m >= q ? "mclsim faster" : "QEMU faster")
+        }'
+    fi
     echo
 done
 echo "load after: $(uptime)"
