@@ -11,7 +11,8 @@ use crate::isa::{self, cause, Exception, Inst};
 use crate::memory::Bus;
 
 const PAGE_SHIFT: u32 = 12;
-const SLOTS: usize = 1 << (PAGE_SHIFT - 1);
+/// Instruction slots per page (one per halfword).
+pub const SLOTS: usize = 1 << (PAGE_SHIFT - 1);
 
 type Page = Box<[Inst; SLOTS]>;
 
@@ -46,6 +47,21 @@ impl DecodeCache {
             return Ok(&self.pages[p][slot]);
         }
         self.fill(pc, bus)
+    }
+
+    /// Where the decoded instruction at `pc` lives: (page, slot), decoding it if needed. With
+    /// [`DecodeCache::at`], the run loop can step to the next slot without a lookup.
+    #[inline(always)]
+    pub fn position(&mut self, pc: u32, bus: &mut Bus) -> Result<(usize, usize), Exception> {
+        self.get(pc, bus)?;
+        let p = self.index[(pc >> PAGE_SHIFT) as usize] as usize;
+        Ok((p, ((pc >> 1) as usize) & (SLOTS - 1)))
+    }
+
+    /// The slot at a position from [`DecodeCache::position`] (empty if it was invalidated).
+    #[inline(always)]
+    pub fn at(&self, page: usize, slot: usize) -> &Inst {
+        &self.pages[page][slot]
     }
 
     #[cold]

@@ -20,7 +20,7 @@
 //! run ends with a report.
 
 use crate::counters::Profile;
-use crate::decode_cache::DecodeCache;
+use crate::decode_cache::{DecodeCache, SLOTS};
 use crate::devices::event_unit::{Access, Wake, EVT_DMA};
 use crate::hart::Hart;
 use crate::isa::{self, Class, Exception, Next};
@@ -204,11 +204,21 @@ impl Machine {
                 let bus = &mut self.bus;
                 let cache = &mut self.cache;
                 let mut exit = Exit::Done;
+                // Position of h.pc in the cache when known: after a sequential instruction the
+                // next one is the next slot of the same page, no lookup needed.
+                let mut pos: Option<(usize, usize)> = None;
                 while k < n {
-                    let Ok(inst) = cache.get(h.pc, bus) else {
-                        exit = Exit::Slow;
-                        break;
+                    let (p, s) = match pos {
+                        Some((p, s)) if cache.at(p, s).len != 0 => (p, s),
+                        _ => match cache.position(h.pc, bus) {
+                            Ok(ps) => ps,
+                            Err(_) => {
+                                exit = Exit::Slow;
+                                break;
+                            }
+                        },
                     };
+                    let inst = cache.at(p, s);
                     if matches!(inst.class, Class::System | Class::Div) {
                         exit = Exit::Slow;
                         break;
@@ -217,8 +227,15 @@ impl Machine {
                     h.cycle += 1;
                     bus.now += 1;
                     match (inst.exec)(h, inst, bus) {
-                        Next::Seq | Next::Sleep => h.pc = h.pc.wrapping_add(inst.len as u32),
-                        Next::Jump(t) => h.pc = t,
+                        Next::Seq | Next::Sleep => {
+                            h.pc = h.pc.wrapping_add(inst.len as u32);
+                            let next = s + inst.len as usize / 2;
+                            pos = (next < SLOTS).then_some((p, next));
+                        }
+                        Next::Jump(t) => {
+                            h.pc = t;
+                            pos = None;
+                        }
                         Next::Trap(e) => {
                             exit = Exit::Trap(e);
                             break;
@@ -347,14 +364,22 @@ impl Machine {
                 bus.core = c as u32;
                 let mut exit = Exit::Done;
                 let mut first = true;
+                let mut pos: Option<(usize, usize)> = None;
                 while first || timing.cores[c].time < limit {
                     first = false;
                     let now = timing.cores[c].time;
                     let pc = h.pc;
-                    let Ok(inst) = cache.get(pc, bus) else {
-                        exit = Exit::Slow;
-                        break;
+                    let (p, s) = match pos {
+                        Some((p, s)) if cache.at(p, s).len != 0 => (p, s),
+                        _ => match cache.position(pc, bus) {
+                            Ok(ps) => ps,
+                            Err(_) => {
+                                exit = Exit::Slow;
+                                break;
+                            }
+                        },
                     };
+                    let inst = cache.at(p, s);
                     if inst.class == Class::System {
                         exit = Exit::Slow;
                         break;
@@ -369,10 +394,13 @@ impl Machine {
                     let taken = match (inst.exec)(h, inst, bus) {
                         Next::Seq | Next::Sleep => {
                             h.pc = pc.wrapping_add(inst.len as u32);
+                            let next = s + inst.len as usize / 2;
+                            pos = (next < SLOTS).then_some((p, next));
                             false
                         }
                         Next::Jump(t) => {
                             h.pc = t;
+                            pos = None;
                             true
                         }
                         Next::Trap(e) => {
