@@ -33,6 +33,10 @@ use crate::trace::Tracer;
 /// Instructions a core runs before the next core's turn when several cores run functionally.
 const QUANTUM: u64 = 16;
 
+/// Cycles a core may run past the next core's clock on instructions that touch no shared
+/// resource (its private timing is unaffected; the bound keeps a spinning core from running away).
+const RUN_AHEAD: u64 = 256;
+
 /// Run configuration.
 #[derive(Clone, Debug)]
 pub struct Config {
@@ -284,7 +288,12 @@ impl Machine {
             let mut best: Option<(u64, usize, usize)> = None;
             let mut second = u64::MAX;
             for k in 0..n {
-                let c = (self.rr + k) % n;
+                // (rr + k) mod n without a divide: this scan runs at every core switch.
+                let c = if self.rr + k >= n {
+                    self.rr + k - n
+                } else {
+                    self.rr + k
+                };
                 if self.asleep[c] {
                     continue;
                 }
@@ -318,7 +327,7 @@ impl Machine {
             let Some((_, _, c)) = best else {
                 return self.deadlock();
             };
-            self.rr = (c + 1) % n;
+            self.rr = if c + 1 == n { 0 } else { c + 1 };
             let limit = second.min(self.max_cycles.saturating_add(1));
             loop {
                 let step = if trace.is_none() {
@@ -346,8 +355,10 @@ impl Machine {
     }
 
     /// Timing mode, no trace: run core `c` for at least one instruction and then while its clock
-    /// is below `limit`, in a tight loop over split borrows; system instructions, traps and bus
-    /// attention take the general step.
+    /// is below `limit` — or beyond it while its instructions touch no shared resource (their
+    /// timing is the core's own, so shared resources still see every request in time order) —
+    /// in a tight loop over split borrows; system instructions, traps and bus attention take the
+    /// general step.
     #[inline(never)]
     fn run_timed_until(&mut self, c: usize, limit: u64) -> Step {
         enum Exit {
@@ -365,8 +376,7 @@ impl Machine {
                 let mut exit = Exit::Done;
                 let mut first = true;
                 let mut pos: Option<(usize, usize)> = None;
-                while first || timing.cores[c].time < limit {
-                    first = false;
+                loop {
                     let now = timing.cores[c].time;
                     let pc = h.pc;
                     let (p, s) = match pos {
@@ -384,6 +394,16 @@ impl Machine {
                         exit = Exit::Slow;
                         break;
                     }
+                    // Past the limit, only instructions that touch nothing shared may go on, and
+                    // only for a bounded stretch (a core spinning in `j .` must yield).
+                    if !first
+                        && now >= limit
+                        && (now >= limit.saturating_add(RUN_AHEAD)
+                            || timing.touches_shared(c, pc, inst))
+                    {
+                        break;
+                    }
+                    first = false;
                     h.cycle = now;
                     bus.now = now;
                     let divisor = if inst.class == Class::Div {

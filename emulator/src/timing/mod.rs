@@ -350,6 +350,27 @@ impl ClusterTiming {
         };
     }
 
+    /// Does executing `inst` at `pc` on core `c` touch a shared resource (memory, FPU, divider,
+    /// a new instruction-cache line)? Instructions that do not can run ahead of the other cores'
+    /// clocks: their timing depends on their own core only.
+    #[inline(always)]
+    pub fn touches_shared(&self, c: usize, pc: u32, inst: &Inst) -> bool {
+        let shared_class = !matches!(
+            inst.class,
+            Class::Alu
+                | Class::Mul
+                | Class::MulH
+                | Class::Div
+                | Class::Branch
+                | Class::Jal
+                | Class::Jalr
+                | Class::Csr
+        );
+        let line = self.cores[c].fetch_line;
+        let new_line = pc >> 4 != line || (pc + inst.len as u32 - 1) >> 4 != line;
+        shared_class || (new_line && pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE)
+    }
+
     /// Instruction fetch at cycle `t`: code in L2 goes through the instruction cache. Returns
     /// the cycle the instruction is available.
     #[inline(never)]
