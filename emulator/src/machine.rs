@@ -377,7 +377,7 @@ impl Machine {
                 let mut first = true;
                 let mut pos: Option<(usize, usize)> = None;
                 loop {
-                    let now = timing.cores[c].time;
+                    let now = timing.clock[c];
                     let pc = h.pc;
                     let (p, s) = match pos {
                         Some((p, s)) if cache.at(p, s).len != 0 => (p, s),
@@ -443,7 +443,7 @@ impl Machine {
                         divisor,
                     };
                     timing.account(c, inst, &ex, &mut h.counters);
-                    h.cycle = timing.cores[c].time;
+                    h.cycle = timing.clock[c];
                     if bus.attention() {
                         exit = Exit::Attend(inst.regs.dst[0]);
                         break;
@@ -517,21 +517,21 @@ impl Machine {
         }
         if let Some(t) = self.timing.as_mut() {
             t.sleep_until(c, w.at, &mut h.counters);
-            h.cycle = t.cores[c].time;
+            h.cycle = t.clock[c];
         }
         self.asleep[c] = false;
     }
 
     #[inline(always)]
     fn core_time(&self, c: usize) -> u64 {
-        self.timing.as_ref().map_or(0, |t| t.cores[c].time)
+        self.timing.as_ref().map_or(0, |t| t.clock[c])
     }
 
     /// One instruction on core `c` with the timing model.
     #[inline(always)]
     fn step_timed(&mut self, c: usize, trace: &mut Option<&mut Tracer>) -> Step {
         let timing = self.timing.as_mut().expect("timing mode");
-        let now = timing.cores[c].time;
+        let now = timing.clock[c];
         let h = &mut self.harts[c];
         h.cycle = now;
         self.bus.core = c as u32;
@@ -558,7 +558,7 @@ impl Machine {
                 false
             }
         };
-        h.cycle = timing.cores[c].time;
+        h.cycle = timing.clock[c];
         if let (Some(t), Some(b)) = (trace.as_mut(), before) {
             let issue = issued.then_some((c, timing.last));
             t.instruction(&b, &self.harts[c], &mut self.bus, issue);

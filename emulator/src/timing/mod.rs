@@ -48,8 +48,6 @@ enum Producer {
 /// Timing state of one core.
 #[derive(Clone, Debug)]
 pub struct CoreTiming {
-    /// Local clock: the earliest cycle the next instruction may issue.
-    pub time: u64,
     ready: [u64; 64],
     producer: [Producer; 64],
     prev_dst: [u8; 2],
@@ -59,7 +57,6 @@ pub struct CoreTiming {
 impl CoreTiming {
     fn new() -> CoreTiming {
         CoreTiming {
-            time: 0,
             ready: [0; 64],
             producer: [Producer::Alu; 64],
             prev_dst: [0; 2],
@@ -123,6 +120,9 @@ fn target(addr: u32) -> Target {
 /// Cluster-wide timing state: the cores' clocks and scoreboards and the shared resources.
 #[derive(Clone, Debug)]
 pub struct ClusterTiming {
+    /// Local clock of each core: the earliest cycle its next instruction may issue (kept apart
+    /// from the scoreboards so the scheduler's scan reads one cache line).
+    pub clock: Vec<u64>,
     pub cores: Vec<CoreTiming>,
     tcdm: Banks,
     l2_banks: Banks,
@@ -139,6 +139,7 @@ pub struct ClusterTiming {
 impl ClusterTiming {
     pub fn new(cores: usize) -> ClusterTiming {
         ClusterTiming {
+            clock: vec![0; cores],
             cores: (0..cores).map(|_| CoreTiming::new()).collect(),
             tcdm: Banks::new(map::L1_BANKS as usize, cl::TCDM_BANK_BUSY),
             l2_banks: Banks::new(cl::L2_BANKS as usize, 1),
@@ -185,7 +186,7 @@ impl ClusterTiming {
     /// records in [`ClusterTiming::last`] when it issued and why it waited (for timing traces).
     #[inline]
     pub fn account(&mut self, c: usize, inst: &Inst, ex: &Executed, k: &mut Counters) {
-        let start = self.cores[c].time;
+        let start = self.clock[c];
         let last_byte = ex.pc + inst.len as u32 - 1;
         let line = self.cores[c].fetch_line;
         let t = if ex.pc >> 4 == line && last_byte >> 4 == line {
@@ -327,7 +328,7 @@ impl ClusterTiming {
             core.producer[d1 as usize] = Producer::Alu;
         }
         core.prev_dst = inst.regs.dst;
-        core.time = next;
+        self.clock[c] = next;
         if !self.trace {
             return;
         }
@@ -402,13 +403,12 @@ impl ClusterTiming {
 
     /// Core `c` sleeps from its current time until `wake`: its clock jumps there.
     pub fn sleep_until(&mut self, c: usize, wake: u64, k: &mut Counters) {
-        let core = &mut self.cores[c];
-        if wake > core.time {
-            k.sleep += wake - core.time;
-            core.time = wake;
+        if wake > self.clock[c] {
+            k.sleep += wake - self.clock[c];
+            self.clock[c] = wake;
         }
         // The fetch stream restarts after a sleep.
-        core.fetch_line = u32::MAX;
+        self.cores[c].fetch_line = u32::MAX;
     }
 
     /// One DMA beat at cycle `at`: the L2 port and the TCDM banks of the words of
@@ -427,7 +427,7 @@ impl ClusterTiming {
     /// A trap redirects the fetch: it costs a jump (EST: as a taken jump to `mtvec`).
     pub fn trap(&mut self, c: usize, k: &mut Counters) {
         let _ = k;
-        self.cores[c].time += pl::JUMP;
+        self.clock[c] += pl::JUMP;
     }
 }
 
