@@ -3,3 +3,4 @@
 //! The command-line tool (`src/main.rs`) is a thin layer over the modules here.
 
 pub mod firmware;
+pub mod paper;
