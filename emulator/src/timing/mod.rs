@@ -184,7 +184,7 @@ impl ClusterTiming {
 
     /// Account one executed instruction on core `c`; updates its clock and `counters`, and
     /// records in [`ClusterTiming::last`] when it issued and why it waited (for timing traces).
-    #[inline]
+    #[inline(always)]
     pub fn account(&mut self, c: usize, inst: &Inst, ex: &Executed, k: &mut Counters) {
         let start = self.clock[c];
         let last_byte = ex.pc + inst.len as u32 - 1;
@@ -199,10 +199,10 @@ impl ClusterTiming {
         let mut issue = t;
         let mut late = Producer::Alu;
         for &s in &inst.regs.src {
-            let r = core.ready[s as usize];
+            let r = core.ready[s as usize & 63];
             if s != 0 && r > issue {
                 issue = r;
-                late = core.producer[s as usize];
+                late = core.producer[s as usize & 63];
             }
         }
         let wait = issue - t;
@@ -319,13 +319,13 @@ impl ClusterTiming {
         let core = &mut self.cores[c];
         let [d0, d1] = inst.regs.dst;
         if d0 != 0 {
-            core.ready[d0 as usize] = result;
-            core.producer[d0 as usize] = producer;
+            core.ready[d0 as usize & 63] = result;
+            core.producer[d0 as usize & 63] = producer;
         }
         if d1 != 0 {
             // The address write-back of a post-increment access comes from the ALU.
-            core.ready[d1 as usize] = second.max(issue + 1);
-            core.producer[d1 as usize] = Producer::Alu;
+            core.ready[d1 as usize & 63] = second.max(issue + 1);
+            core.producer[d1 as usize & 63] = Producer::Alu;
         }
         core.prev_dst = inst.regs.dst;
         self.clock[c] = next;
