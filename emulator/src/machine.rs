@@ -284,30 +284,25 @@ impl Machine {
         let n = self.harts.len();
         loop {
             // Pick the awake core with the lowest clock (ties: rotating order), and the lowest
-            // clock among the others.
-            let mut best: Option<(u64, usize, usize)> = None;
-            let mut second = u64::MAX;
-            for k in 0..n {
-                // (rr + k) mod n without a divide: this scan runs at every core switch.
-                let c = if self.rr + k >= n {
-                    self.rr + k - n
-                } else {
-                    self.rr + k
-                };
-                if self.asleep[c] {
-                    continue;
-                }
-                let t = self.core_time(c);
-                match best {
-                    Some((bt, _, _)) if t >= bt => second = second.min(t),
-                    _ => {
-                        if let Some((bt, _, _)) = best {
-                            second = second.min(bt);
-                        }
-                        best = Some((t, k, c));
+            // clock among the others. This scan runs at every core switch.
+            let (mut best_t, mut best_c, mut second) = (u64::MAX, usize::MAX, u64::MAX);
+            {
+                let clock = &self.timing.as_ref().expect("timing mode").clock[..n];
+                let asleep = &self.asleep[..n];
+                let mut c = self.rr;
+                for _ in 0..n {
+                    let t = if asleep[c] { u64::MAX } else { clock[c] };
+                    if t < best_t {
+                        second = best_t;
+                        best_t = t;
+                        best_c = c;
+                    } else if t < second {
+                        second = t;
                     }
+                    c = if c + 1 == n { 0 } else { c + 1 };
                 }
             }
+            let best = (best_c != usize::MAX).then_some((best_t, 0usize, best_c));
             if let Some(tb) = self.bus.dma.next_beat() {
                 // On a tie the DMA and the cores take turns (round-robin at the banks).
                 let dma_first = match best {
