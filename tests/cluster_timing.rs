@@ -474,3 +474,33 @@ RVTEST_DATA_BEGIN
     let cycle = |l: &str| l[1..l.find(']').unwrap()].trim().parse::<u64>().unwrap();
     assert_eq!(cycle(line), cycle(lw) + 2, "{lw}\n{line}");
 }
+
+#[test]
+fn cores_woken_by_a_barrier_compete_from_their_wake_time() {
+    // Core 1 spins, then arrives last at barrier 0 while core 0 sleeps there; both wake at the
+    // same cycle and load the same word 200 times. The bank grants one load per cycle, so they
+    // take turns and each waits about one cycle per load. (A scheduler that let the last arrival
+    // run on past the other core's wake-up would grant it all its loads first and charge core 0
+    // one long wait instead.)
+    let setup =
+        "slli t2, s1, 5\n1:  beqz t2, 2f\n    addi t2, t2, -1\n    j 1b\n2:  lw a0, 0x21c(s0)";
+    let body = repeat("lw a0, 0(s2)", 200);
+    let o = run(
+        &assemble("wake_compete", &team_program(2, setup, &body), ATTRS),
+        2,
+    );
+    let waits: Vec<u64> = o
+        .regions
+        .iter()
+        .filter(|r| r.id == 1)
+        .map(|r| r.counters.tcdm_contention)
+        .collect();
+    assert_eq!(waits.len(), 2);
+    for &w in &waits {
+        assert!((150..=250).contains(&w), "contention per core: {waits:?}");
+    }
+    let cycles = region_cycles(&o);
+    for &c in &cycles {
+        assert!((400..=400 + 12).contains(&c), "region cycles: {cycles:?}");
+    }
+}

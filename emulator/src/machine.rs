@@ -10,8 +10,9 @@
 //! Scheduling (timing model): one deterministic scheduler always steps the awake core whose local
 //! clock is lowest, so shared resources see requests in time order; among cores at the same cycle
 //! the order rotates, which plays the round-robin arbiters. A core runs on while its clock stays
-//! below every other core's. A sleeping core costs no host time and resumes at the cycle its event
-//! arrives.
+//! below every other core's, and until an access needs the bus's attention (an event-unit or DMA
+//! access, a marker): that may wake cores or queue DMA beats at earlier cycles, so the scheduler
+//! picks again. A sleeping core costs no host time and resumes at the cycle its event arrives.
 //!
 //! Functional mode (`Config::timing = false`) skips the timing model: one cycle per instruction,
 //! cores take turns a quantum of instructions at a time, deterministic as well.
@@ -70,6 +71,9 @@ pub struct Machine {
     rr: usize,
     /// Whose turn it is when the DMA and a core want the same cycle.
     dma_turn: bool,
+    /// The bus needed attention (cores may have woken, DMA work may have been queued): the
+    /// scheduler must pick again before the running core goes on.
+    rescan: bool,
     /// Register (scoreboard numbering, 0 = none) that receives the value of the load a core
     /// sleeps in, when it wakes.
     pending: Vec<u8>,
@@ -100,6 +104,7 @@ impl Machine {
             max_cycles: config.max_cycles,
             rr: 0,
             dma_turn: false,
+            rescan: false,
             pending: vec![0; cores as usize],
         })
     }
@@ -321,7 +326,9 @@ impl Machine {
                 if t > self.max_cycles {
                     return Exit::MaxCycles(self.max_cycles);
                 }
-                if t >= second {
+                // Cores woken (or DMA work queued) by this core may run before its next
+                // instruction: the limit `second` is stale then.
+                if t >= second || std::mem::take(&mut self.rescan) {
                     break;
                 }
             }
@@ -411,7 +418,7 @@ impl Machine {
                     s => s,
                 },
             };
-            if !matches!(step, Step::Ran) {
+            if !matches!(step, Step::Ran) || self.rescan {
                 return step;
             }
             if self.core_time(c) >= limit {
@@ -589,6 +596,7 @@ impl Machine {
     /// code, markers, an icache flush, a request to stop.
     #[cold]
     fn attend(&mut self, c: usize, dst: u8) -> Step {
+        self.rescan = true;
         if std::mem::take(&mut self.bus.sleep_request) {
             self.asleep[c] = true;
             self.pending[c] = dst;
