@@ -15,6 +15,7 @@ fn main() {
         println!("cargo:rerun-if-changed=firmware/{p}");
     }
     println!("cargo:rerun-if-changed=kernels/src");
+    println!("cargo:rerun-if-changed=mailbox/src");
     let out = PathBuf::from(env::var("OUT_DIR").unwrap());
     let target_dir = out.join("firmware-target");
     let cargo = env::var("CARGO").unwrap_or_else(|_| "cargo".into());

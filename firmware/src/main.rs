@@ -1,15 +1,37 @@
-//! mclsim's bare-metal firmware for the emulated GAP9 cluster.
+//! mclsim's MCL firmware for the emulated GAP9 cluster: the `kernels` crate plus a thin runtime.
 //!
-//! Start-up (`_start`): every core reads its core id from `mhartid[4:0]`, takes a 1 KiB stack
-//! below the top of L1, and calls `main_core`. For now core 0 runs a small self-checking demo
-//! (integer and float work, console output) and ends the run through the cluster's
-//! end-of-computation register; the other cores sleep in `wfi`. The MCL step driver replaces the
-//! demo with the kernel issue.
+//! | module | what |
+//! |---|---|
+//! | [`image`] | the statics the host sees: mailbox `MCLSIM_MAILBOX`, L2 and L1 arenas |
+//! | [`controller`] | core 8: configuration, memory plan, placement, one fork per update |
+//! | [`team`] | fork/join through the event unit's dispatch FIFO and hardware barriers |
+//! | [`step`] | one update on the workers: motion, observation, resampling, pose |
+//! | [`stream`] | particles in L2 through double-buffered L1 chunks (DMA) |
+//! | [`dma`] | DMA transfers and waits |
+//! | [`hw`] | cluster registers: event unit, DMA, markers, console, end of computation |
+//!
+//! The interface with the host (mailbox fields, arena records, status codes, region ids, the
+//! memory plan) is the `mailbox` crate, shared with the host runner `mclsim::mcl`.
+//!
+//! Start-up (`_start`): every core reads its id from `mhartid[4:0]`, takes a 1 KiB stack below
+//! the top of L1 (core c's ends c KiB below the top), and calls `main_core`: core 8 runs the
+//! controller, cores 0-7 serve forks as workers. If the host wrote no configuration
+//! (`host_version` = 0, e.g. `mclsim run` of the bare image) core 0 says so on the console and
+//! ends the run with status 3; the other cores sleep.
 #![no_std]
 #![no_main]
 
+mod controller;
+mod dma;
+mod hw;
+mod image;
+mod step;
+mod stream;
+mod team;
+
 use core::arch::global_asm;
-use core::ptr::write_volatile;
+
+use mailbox::status;
 
 global_asm!(
     r#"
@@ -28,79 +50,29 @@ _start:
 "#
 );
 
-/// End-of-computation register of the cluster control block: a store ends the run with that code.
-const EOC: *mut u32 = 0x1020_0000 as *mut u32;
-/// Console register of the emulator: each byte stored is printed.
-const CONSOLE: *mut u8 = 0x1020_00f0 as *mut u8;
-
-fn print(s: &str) {
-    for b in s.bytes() {
-        // SAFETY: a device register of the emulated cluster.
-        unsafe { write_volatile(CONSOLE, b) };
-    }
-}
-
-fn print_u32(mut v: u32) {
-    let mut buf = [0u8; 10];
-    let mut n = 0;
-    loop {
-        buf[n] = b'0' + (v % 10) as u8;
-        n += 1;
-        v /= 10;
-        if v == 0 {
-            break;
-        }
-    }
-    while n > 0 {
-        n -= 1;
-        // SAFETY: a device register of the emulated cluster.
-        unsafe { write_volatile(CONSOLE, buf[n]) };
-    }
-}
-
-fn exit(code: u32) -> ! {
-    // SAFETY: a device register of the emulated cluster.
-    unsafe { write_volatile(EOC, code) };
-    loop {
-        core::hint::spin_loop();
-    }
-}
-
-/// Integer and float work with a known answer: the sum of squares 1..=n, in u32 and in f32.
-fn demo(n: u32) -> (u32, f32) {
-    let mut si = 0u32;
-    let mut sf = 0.0f32;
-    for k in 1..=n {
-        si = si.wrapping_add(k * k);
-        let x = core::hint::black_box(k as f32);
-        sf += x * x;
-    }
-    (si, sf)
-}
-
 #[no_mangle]
-extern "C" fn main_core(core: u32) -> u32 {
-    if core != 0 {
-        return 0; // back to _start, which sleeps
+extern "C" fn main_core(core: u32) -> ! {
+    if !image::configured() {
+        if core == 0 {
+            hw::print(
+                "mclsim firmware: MCLSIM_MAILBOX holds no configuration; \
+                 run it through the MCL runner (mclsim::mcl)\n",
+            );
+            image::set_output(|o| o.status = status::NOT_CONFIGURED);
+            hw::exit(status::NOT_CONFIGURED);
+        }
+        hw::sleep_forever();
     }
-    let n = core::hint::black_box(1000);
-    let (si, sf) = demo(n);
-    let expected = n * (n + 1) * (2 * n + 1) / 6;
-    print("mclsim firmware: sum of squares 1..");
-    print_u32(n);
-    print(" = ");
-    print_u32(si);
-    print(" (f32: ");
-    print_u32(sf as u32);
-    print(")\n");
-    // f32 has a 24-bit significand: the float sum is exact up to 2^24 and then accumulates
-    // rounding errors of at most n/2 ulp, under 1e-4 relative for n = 1000.
-    let close = (sf - expected as f32).abs() <= expected as f32 * 1e-4;
-    exit(if si == expected && close { 0 } else { 1 })
+    match core {
+        team::CONTROLLER => controller::main(),
+        0..team::CONTROLLER => team::worker_loop(core),
+        _ => hw::sleep_forever(),
+    }
 }
 
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
-    print("firmware panic\n");
-    exit(101)
+    hw::print("mclsim firmware: panic\n");
+    image::set_output(|o| o.status = status::PANIC);
+    hw::exit(status::PANIC)
 }

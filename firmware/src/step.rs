@@ -1,0 +1,267 @@
+//! One filter update on the workers: the task the controller forks ([`StepTask`]) and what
+//! every worker k of n runs ([`step_entry`]), phase by phase with a team barrier between phases,
+//! as `kernels::driver` documents the schedule:
+//!
+//! | region | phase | who |
+//! |---|---|---|
+//! | 2 motion | `motion::predict` on the worker's particles (`core_particles`) | every worker |
+//! | 1 observation | `observation::weigh` on the same particles | every worker |
+//! | 3 resampling | `resampling::block_sums` of the worker's blocks (`core_blocks`) | every worker |
+//! | | `Plan::new`: exclusive prefix, total, offset | worker 0 |
+//! | | `draw_by_destination` on `core_share`, or `draw_by_source` on the worker's blocks, into the back set | every worker |
+//! | 4 pose | `pose::block_pose_sums` of the worker's blocks of the front set | every worker |
+//! | | `pose::combine` | worker 0 |
+//!
+//! The pose is computed from the weighted front set after the draw, which only wrote the back
+//! set: the same particles the host driver estimates from before its draw, so the same bits.
+//! The controller swaps the sets between updates. With streamed particles motion and
+//! observation go through [`crate::stream`]; everything else reads and writes the sets where
+//! they are (L1, or L2 directly).
+
+use core::marker::PhantomData;
+use core::ops::Range;
+use core::ptr::{addr_of, addr_of_mut};
+use core::slice::{from_raw_parts, from_raw_parts_mut};
+
+use kernels::driver::DrawSplit;
+use kernels::map::{DistanceCell, DistanceMap, GridGeometry};
+use kernels::motion::{self, MotionNoise, OdomIncrement};
+use kernels::observation::{self, GridBeam, ObservationModel};
+use kernels::particles::{Pose, Real, Soa, SoaMut};
+use kernels::partition::{block_count, core_blocks, core_particles, core_share};
+use kernels::pose::{self, PoseSums};
+use kernels::resampling::{self, Plan};
+use kernels::rng::StepRng;
+use kernels::variant::VariantTypes;
+use mailbox::regions;
+
+use crate::hw::{region_begin, region_end};
+use crate::stream;
+use crate::team::team_barrier;
+
+/// Everything an update needs, built by the controller on its stack (in L1) for each fork.
+pub struct StepTask {
+    /// Particles.
+    pub n: u32,
+    /// Workers.
+    pub cores: u32,
+    /// Base addresses of particle sets A and B.
+    pub sets: [u32; 2],
+    /// Bytes between the arrays of a set.
+    pub stride: u32,
+    /// Index of the front set (0 or 1).
+    pub front: u32,
+    /// Motion and observation stream the sets through L1 chunks.
+    pub streamed: bool,
+    /// Particles per chunk.
+    pub chunk: u32,
+    /// First chunk buffer (worker k's two buffers follow at `2 k chunk_bytes`).
+    pub chunk_area: u32,
+    /// Bytes of one chunk buffer.
+    pub chunk_bytes: u32,
+    /// Address of the distance cells (grid, then the sentinel).
+    pub map: u32,
+    /// Map geometry.
+    pub geometry: GridGeometry,
+    /// Map truncation, metres.
+    pub r_max: f32,
+    /// Observation model constants.
+    pub model: ObservationModel,
+    /// Address of this update's beams in grid units (worker k's copy at `k beam_stride`).
+    pub beams: u32,
+    /// Bytes between the workers' copies of the beams.
+    pub beam_stride: u32,
+    /// Number of beams.
+    pub n_beams: u32,
+    /// Odometry increment.
+    pub increment: OdomIncrement,
+    /// Odometry noise.
+    pub noise: MotionNoise,
+    /// Random keys of this update.
+    pub rng: StepRng,
+    /// Block weight sums / prefix (blocks + 1 f32).
+    pub prefix: u32,
+    /// Block pose sums.
+    pub pose_sums: u32,
+    /// Resampling split.
+    pub draw: DrawSplit,
+    /// Where worker 0 puts the plan and the pose ([`StepResults`]).
+    pub results: u32,
+}
+
+/// What worker 0 computes for everyone (plan) and for the controller (plan and pose).
+#[derive(Clone, Copy)]
+pub struct StepResults {
+    /// The resampling plan.
+    pub plan: Plan,
+    /// The pose estimate.
+    pub pose: Option<Pose>,
+}
+
+/// A particle set: four arrays of `n` values at `base + k stride`.
+#[derive(Clone, Copy)]
+pub struct SetPtr<E> {
+    base: u32,
+    stride: u32,
+    n: usize,
+    _e: PhantomData<E>,
+}
+
+impl<E: Real> SetPtr<E> {
+    /// The set at `base`.
+    pub fn new(base: u32, stride: u32, n: usize) -> Self {
+        SetPtr {
+            base,
+            stride,
+            n,
+            _e: PhantomData,
+        }
+    }
+    /// Address of element `i` of array `k` (0 x, 1 y, 2 yaw, 3 w).
+    pub fn addr(&self, k: u32, i: usize) -> u32 {
+        self.base + k * self.stride + (i * E::BYTES) as u32
+    }
+    /// Bytes between arrays.
+    pub fn stride(&self) -> u32 {
+        self.stride
+    }
+    /// The whole set, read-only.
+    ///
+    /// # Safety
+    /// No core writes the set while the view lives.
+    pub unsafe fn read<'a>(&self) -> Soa<'a, E> {
+        let a = |k| from_raw_parts(self.addr(k, 0) as *const E, self.n);
+        Soa::new(a(0), a(1), a(2), a(3))
+    }
+    /// The particles `r`, writable.
+    ///
+    /// # Safety
+    /// No other view covers `r` while this one lives.
+    pub unsafe fn window<'a>(&self, r: Range<usize>) -> SoaMut<'a, E> {
+        let a = |k| from_raw_parts_mut(self.addr(k, r.start) as *mut E, r.len());
+        SoaMut::new(a(0), a(1), a(2), a(3))
+    }
+}
+
+/// A fork entry: run the update `arg` (a `*const StepTask`) as worker `core`.
+pub extern "C" fn step_entry<V: VariantTypes>(arg: u32, core: u32) {
+    // SAFETY: the controller forks with the address of a live task and keeps it until the join.
+    let t = unsafe { &*(arg as *const StepTask) };
+    run::<V::State, V::Cell>(t, core as usize);
+}
+
+fn run<E: Real, C: DistanceCell>(t: &StepTask, k: usize) {
+    let n = t.n as usize;
+    let cores = t.cores as usize;
+    let nb = block_count(n);
+    let mine = core_particles(n, k, cores);
+    let blocks = core_blocks(nb, k, cores);
+    let front = SetPtr::<E>::new(t.sets[t.front as usize], t.stride, n);
+    let back = SetPtr::<E>::new(t.sets[1 - t.front as usize], t.stride, n);
+    // SAFETY: the controller checked the cells with `DistanceMap::from_cells` and nobody writes
+    // them during the run; the beams are written before the fork.
+    let cells = unsafe { from_raw_parts(t.map as *const C, t.geometry.cells() + 1) };
+    let Ok(map) = DistanceMap::from_cells(t.geometry, t.r_max, cells) else {
+        panic!()
+    };
+    let beams_at = t.beams + k as u32 * t.beam_stride;
+    let beams = unsafe { from_raw_parts(beams_at as *const GridBeam, t.n_beams as usize) };
+    let prefix = t.prefix as *mut f32;
+    let pose_sums = t.pose_sums as *mut PoseSums;
+    let results = t.results as *mut StepResults;
+    let bufs = [
+        t.chunk_area + 2 * k as u32 * t.chunk_bytes,
+        t.chunk_area + (2 * k as u32 + 1) * t.chunk_bytes,
+    ];
+
+    region_begin(regions::MOTION);
+    if t.streamed {
+        stream::motion(t, &front, mine.clone(), bufs);
+    } else {
+        // SAFETY: each worker writes its own particles only.
+        let mut w = unsafe { front.window(mine.clone()) };
+        motion::predict(&mut w, mine.start, &t.increment, &t.noise, &t.rng);
+    }
+    team_barrier(t.cores);
+    region_end(regions::MOTION);
+
+    region_begin(regions::OBSERVATION);
+    if t.streamed {
+        stream::observe(t, &front, mine.clone(), bufs, &map, beams);
+    } else {
+        // SAFETY: as for motion.
+        let mut w = unsafe { front.window(mine.clone()) };
+        observation::weigh(&mut w, &map, beams, &t.model);
+    }
+    team_barrier(t.cores);
+    region_end(regions::OBSERVATION);
+
+    region_begin(regions::RESAMPLING);
+    {
+        // SAFETY: nobody writes the front set in this phase; each worker writes its own blocks'
+        // sums.
+        let (f, out) = unsafe {
+            (
+                front.read(),
+                from_raw_parts_mut(prefix.add(blocks.start), blocks.len()),
+            )
+        };
+        resampling::block_sums(&f, blocks.clone(), out);
+    }
+    team_barrier(t.cores);
+    if k == 0 {
+        // SAFETY: worker 0 alone touches the prefix and the results between these barriers.
+        unsafe {
+            let plan = Plan::new(from_raw_parts_mut(prefix, nb + 1), n, &t.rng);
+            addr_of_mut!((*results).plan).write_volatile(plan);
+        }
+    }
+    team_barrier(t.cores);
+    {
+        // SAFETY: the prefix and the plan are read-only now; the front set is read-only and each
+        // worker writes its own destination slots of the back set.
+        let (plan, prefix, f) = unsafe {
+            (
+                addr_of!((*results).plan).read_volatile(),
+                from_raw_parts(prefix as *const f32, nb + 1),
+                front.read(),
+            )
+        };
+        match t.draw {
+            DrawSplit::BySource => {
+                let slots = plan.slots_for_blocks(prefix, &blocks);
+                let mut dst = unsafe { back.window(slots) };
+                resampling::draw_by_source(&f, &plan, prefix, blocks.clone(), &mut dst);
+            }
+            DrawSplit::ByDestination => {
+                let slots = core_share(n, k, cores);
+                let mut dst = unsafe { back.window(slots.clone()) };
+                resampling::draw_by_destination(&f, &plan, prefix, slots, &mut dst);
+            }
+        }
+    }
+    team_barrier(t.cores);
+    region_end(regions::RESAMPLING);
+
+    region_begin(regions::POSE);
+    {
+        // SAFETY: the front set is read-only; each worker writes its own blocks' sums.
+        let (f, out) = unsafe {
+            (
+                front.read(),
+                from_raw_parts_mut(pose_sums.add(blocks.start), blocks.len()),
+            )
+        };
+        pose::block_pose_sums(&f, blocks, out);
+    }
+    team_barrier(t.cores);
+    if k == 0 {
+        // SAFETY: the sums are complete and read-only; worker 0 alone writes the pose.
+        unsafe {
+            let p = pose::combine(from_raw_parts(pose_sums as *const PoseSums, nb));
+            addr_of_mut!((*results).pose).write_volatile(p);
+        }
+    }
+    team_barrier(t.cores);
+    region_end(regions::POSE);
+}
