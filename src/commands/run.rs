@@ -15,7 +15,8 @@ use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The ELF program; without it, the bundled firmware runs.
+    /// The ELF program; without it, the bundled MCL firmware runs (with no configuration in its
+    /// mailbox it says so and ends with status 3; `mclsim::mcl` configures it).
     program: Option<PathBuf>,
     /// Cores in the cluster (1 to 9); every core starts at the entry point.
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=9))]

@@ -1,0 +1,100 @@
+//! The host-native reference of a firmware run: the same updates with `kernels::driver` on the
+//! host, with the same keys (`Rng::new(seed).step(first_step + s)`), the same beams in grid
+//! units, the same cores and resampling split. The kernels are partition-invariant and
+//! bit-exact across host and target, so an emulated run must give these particles and poses
+//! bit for bit.
+
+use kernels::driver::{run_step, StepInput, StepScratch};
+use kernels::map::DistanceMap;
+use kernels::observation::{to_grid_beams, GridBeam, ObservationModel};
+use kernels::particles::{DoubleBuffer, Particle, ParticleRead, ParticleWrite, SoaBuffers, SoaMut};
+use kernels::partition::block_count;
+use kernels::pose::PoseSums;
+use kernels::rng::Rng;
+use kernels::variant::{Fp16Qm, Fp32, Fp32Qm, Variant, VariantTypes};
+
+use super::inputs::{DistanceCells, Inputs, RunConfig, StepOutput};
+use super::RunError;
+
+/// What the reference computes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NativeRun {
+    /// Per-update outputs.
+    pub steps: Vec<StepOutput>,
+    /// The final particles (the front set after the last update), as f32 values.
+    pub particles: Vec<Particle>,
+}
+
+/// Run the updates of `inputs` with the kernels on the host.
+pub fn run_native(config: &RunConfig, inputs: &Inputs) -> Result<NativeRun, RunError> {
+    match (config.variant, &inputs.map.cells) {
+        (Variant::Fp32, DistanceCells::F32(c)) => native::<Fp32>(config, inputs, c),
+        (Variant::Fp32Qm, DistanceCells::U8(c)) => native::<Fp32Qm>(config, inputs, c),
+        (Variant::Fp16Qm, DistanceCells::U8(c)) => native::<Fp16Qm>(config, inputs, c),
+        _ => Err(RunError::Input(format!(
+            "the map's cells are not those of {}",
+            config.variant.name()
+        ))),
+    }
+}
+
+fn native<V: VariantTypes>(
+    config: &RunConfig,
+    inputs: &Inputs,
+    cells: &[V::Cell],
+) -> Result<NativeRun, RunError> {
+    let n = inputs.particles.len();
+    let mut a: [Vec<V::State>; 4] = std::array::from_fn(|_| vec![V::State::default(); n]);
+    let mut b: [Vec<V::State>; 4] = std::array::from_fn(|_| vec![V::State::default(); n]);
+    {
+        let [x, y, t, w] = &mut a;
+        let mut init = SoaMut::new(x, y, t, w);
+        for (i, p) in inputs.particles.iter().enumerate() {
+            init.set(i, *p);
+        }
+    }
+    let [a0, a1, a2, a3] = &mut a;
+    let [b0, b1, b2, b3] = &mut b;
+    let mut bufs = SoaBuffers::new([a0, a1, a2, a3], [b0, b1, b2, b3]);
+    let map = DistanceMap::from_cells(inputs.map.geometry, inputs.map.r_max, cells)
+        .map_err(|e| RunError::Input(format!("bad map: {e:?}")))?;
+    let model = ObservationModel::new(config.sigma_obs, &map);
+    let rng = Rng::new(config.seed);
+    let nb = block_count(n);
+    let mut prefix = vec![0f32; nb + 1];
+    let mut pose = vec![PoseSums::default(); nb];
+    let mut steps = Vec::with_capacity(inputs.steps.len());
+    for (s, step) in inputs.steps.iter().enumerate() {
+        let mut grid = vec![GridBeam::default(); step.beams.len()];
+        to_grid_beams(&step.beams, &map, &mut grid);
+        let input = StepInput {
+            map: &map,
+            model,
+            beams: &grid,
+            increment: step.increment,
+            noise: config.noise,
+            rng: rng.step(config.first_step.wrapping_add(s as u32)),
+        };
+        let mut scratch = StepScratch {
+            prefix: &mut prefix,
+            pose: &mut pose,
+        };
+        let r = run_step(
+            &mut bufs,
+            &input,
+            config.cores as usize,
+            config.draw,
+            &mut scratch,
+        );
+        steps.push(StepOutput {
+            pose: r.pose,
+            total_weight: r.plan.total,
+            degenerate: r.plan.degenerate,
+        });
+    }
+    let front = bufs.front();
+    Ok(NativeRun {
+        steps,
+        particles: (0..n).map(|i| front.get(i)).collect(),
+    })
+}
