@@ -7,3 +7,4 @@
 pub mod firmware;
 pub mod mcl;
 pub mod paper;
+pub mod profile;

@@ -20,12 +20,15 @@ struct Cli {
 enum Command {
     /// Run a bare-metal RV32IMAFC(+Zfh, CORE-V) ELF program on the emulated cluster.
     Run(commands::run::Args),
+    /// The paper's Table I on the emulated cluster: ns per particle per MCL step, 1 and 8 cores.
+    Profile(commands::profile::Args),
 }
 
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(a) => commands::run::main(a),
+        Command::Profile(a) => commands::profile::main(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

@@ -1,3 +1,4 @@
 //! One module per subcommand of the `mclsim` tool.
 
+pub mod profile;
 pub mod run;

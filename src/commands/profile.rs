@@ -1,0 +1,230 @@
+//! `mclsim profile`: the paper's Table I on the emulated cluster. Runs K MCL updates of the
+//! built-in scenario (`mclsim::profile`) for each particle count and core count, in parallel on
+//! the host (rayon, progress on stderr), and prints ns per particle at 400 MHz for observation,
+//! motion, resampling and pose, 1 core / 8 cores, the total update, the per-step and total
+//! speedups, and beside each figure the paper's Table I value and the ratio.
+
+use anyhow::{bail, Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use kernels::variant::Variant;
+use mailbox::ParticlePlacement;
+use mclsim::paper;
+use mclsim::profile::{measure, Case, Measured};
+use rayon::prelude::*;
+use serde_json::json;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Particle counts, comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "64,256,1024,4096,16384")]
+    particles: Vec<u32>,
+    /// Worker core counts (1 to 8), comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "1,8")]
+    cores: Vec<u32>,
+    /// Precision variant: fp32, fp32qm or fp16qm.
+    #[arg(long, default_value = "fp32")]
+    variant: String,
+    /// Where the particles live: auto (L1 up to 1,024 particles, L2 above, as the paper), l1, l2,
+    /// or dma (L2, streamed through L1 by double-buffered DMA).
+    #[arg(long, default_value = "auto")]
+    placement: String,
+    /// MCL updates to run (the figures are averages per update).
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=64))]
+    steps: u32,
+    /// ToF beams per update, both sensors together (the paper's Table I is consistent with 16
+    /// and with 32).
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=128))]
+    beams: u32,
+    /// Print JSON rows instead of the table.
+    #[arg(long)]
+    json: bool,
+}
+
+fn placement_for(name: &str, particles: u32) -> Result<ParticlePlacement> {
+    Ok(match name {
+        "auto" if particles <= 1024 => ParticlePlacement::L1,
+        "auto" | "l2" => ParticlePlacement::L2,
+        "l1" => ParticlePlacement::L1,
+        "dma" => ParticlePlacement::L2Streamed,
+        other => bail!("unknown placement `{other}` (auto, l1, l2, dma)"),
+    })
+}
+
+fn placement_name(p: ParticlePlacement) -> &'static str {
+    match p {
+        ParticlePlacement::L1 => "l1",
+        ParticlePlacement::L2 => "l2",
+        ParticlePlacement::L2Streamed => "dma",
+    }
+}
+
+pub fn main(a: Args) -> Result<i32> {
+    let variant = Variant::ALL
+        .into_iter()
+        .find(|v| v.name() == a.variant)
+        .with_context(|| format!("unknown variant `{}` (fp32, fp32qm, fp16qm)", a.variant))?;
+    if let Some(&c) = a.cores.iter().find(|&&c| !(1..=8).contains(&c)) {
+        bail!("--cores {c}: worker cores are 1 to 8");
+    }
+    if let Some(&p) = a.particles.iter().find(|&&p| p == 0 || p % 8 != 0) {
+        bail!("--particles {p}: the particle count must be a positive multiple of 8");
+    }
+    let mut cases = Vec::new();
+    for &particles in &a.particles {
+        for &cores in &a.cores {
+            cases.push(Case {
+                particles,
+                cores,
+                variant,
+                placement: placement_for(&a.placement, particles)?,
+                steps: a.steps,
+                beams: a.beams,
+            });
+        }
+    }
+    // Refuse impossible configurations before running anything.
+    for c in &cases {
+        let inputs = mclsim::profile::inputs(c).map_err(anyhow::Error::msg)?;
+        let cap = mclsim::mcl::capacity().map_err(|e| anyhow::anyhow!("{e}"))?;
+        if let Err(e) = mclsim::profile::config(c).plan(&inputs, &cap) {
+            // The map may still fit in L2 (measure() moves it); the particles must fit.
+            let l2_map = mclsim::mcl::RunConfig {
+                map_at: mailbox::MapPlacement::L2,
+                ..mclsim::profile::config(c)
+            };
+            if l2_map.plan(&inputs, &cap).is_err() {
+                bail!(
+                    "{} {} particles in {}: {e}",
+                    c.variant.name(),
+                    c.particles,
+                    placement_name(c.placement)
+                );
+            }
+        }
+    }
+    let bar = ProgressBar::new(cases.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("profiling {bar:30} {pos}/{len} configurations {elapsed}")
+            .expect("valid template"),
+    );
+    let start = std::time::Instant::now();
+    let results: Vec<(Case, Measured)> = cases
+        .par_iter()
+        .map(|c| {
+            let m = measure(c).map_err(|e| {
+                anyhow::anyhow!("{} particles on {} cores: {e}", c.particles, c.cores)
+            });
+            bar.inc(1);
+            m.map(|m| (*c, m))
+        })
+        .collect::<Result<_>>()?;
+    bar.finish_and_clear();
+    let host = start.elapsed().as_secs_f64();
+    let ns = |cycles: f64, c: &Case| cycles * cost_models::NS_PER_CYCLE / c.particles as f64;
+    if a.json {
+        let mut rows = Vec::new();
+        for (c, m) in &results {
+            let names = paper::STEPS.iter().chain(["total"].iter());
+            let cycles = [m.steps[0], m.steps[1], m.steps[2], m.steps[3], m.total];
+            for (k, (step, &cy)) in names.zip(cycles.iter()).enumerate() {
+                let paper = if k < 4 {
+                    paper::table_i(k, c.particles, c.cores)
+                } else {
+                    paper::table_i_total(c.particles, c.cores)
+                };
+                rows.push(json!({
+                    "particles": c.particles, "cores": c.cores, "variant": c.variant.name(),
+                    "placement": placement_name(c.placement), "beams": c.beams, "step": step,
+                    "cycles": cy, "ns_per_particle": ns(cy, c), "paper_ns_per_particle": paper,
+                }));
+            }
+        }
+        println!("{}", serde_json::to_string_pretty(&rows)?);
+        return Ok(0);
+    }
+    print_table(&a, &results, ns);
+    let instructions: u64 = results.iter().map(|(_, m)| m.instructions).sum();
+    println!(
+        "host: {:.1} s for {} configurations ({:.0} million emulated instructions)",
+        host,
+        results.len(),
+        instructions as f64 / 1e6
+    );
+    Ok(0)
+}
+
+fn print_table(a: &Args, results: &[(Case, Measured)], ns: impl Fn(f64, &Case) -> f64) {
+    let find = |p: u32, c: u32| {
+        results
+            .iter()
+            .find(|(k, _)| k.particles == p && k.cores == c)
+    };
+    println!(
+        "ns per particle at 400 MHz, variant {}, {} beams per update, {} updates; \
+         each cell: emulated (paper Table I, ratio emulated/paper)",
+        a.variant, a.beams, a.steps
+    );
+    let mut head = format!("{:<20}", "step");
+    for &p in &a.particles {
+        let pl = results
+            .iter()
+            .find(|(k, _)| k.particles == p)
+            .map_or("", |(k, _)| placement_name(k.placement));
+        head.push_str(&format!(" | {:^30}", format!("{p} particles ({pl})")));
+    }
+    println!("{head}");
+    for cores in &a.cores {
+        for (k, step) in paper::STEPS.iter().chain(["total"].iter()).enumerate() {
+            let mut line = format!("{:<20}", format!("{step} {cores}c"));
+            for &p in &a.particles {
+                let cell = find(p, *cores).map(|(c, m)| {
+                    let cy = if k < 4 { m.steps[k] } else { m.total };
+                    let v = ns(cy, c);
+                    let paper = if k < 4 {
+                        paper::table_i(k, p, *cores)
+                    } else {
+                        paper::table_i_total(p, *cores)
+                    };
+                    match paper {
+                        Some(pp) => format!("{v:8.0} ({pp:5.0}, {:4.2})", v / pp),
+                        None => format!("{v:8.0}"),
+                    }
+                });
+                line.push_str(&format!(" | {:>30}", cell.unwrap_or_default()));
+            }
+            println!("{line}");
+        }
+    }
+    if a.cores.contains(&1) {
+        for &many in a.cores.iter().filter(|&&c| c > 1) {
+            for (k, step) in paper::STEPS.iter().chain(["total"].iter()).enumerate() {
+                let mut line = format!("{:<20}", format!("speedup {step}"));
+                for &p in &a.particles {
+                    let s = match (find(p, 1), find(p, many)) {
+                        (Some((_, one)), Some((_, m))) => {
+                            let (x, y) = if k < 4 {
+                                (one.steps[k], m.steps[k])
+                            } else {
+                                (one.total, m.total)
+                            };
+                            let paper = if k < 4 {
+                                paper::table_i(k, p, 1).zip(paper::table_i(k, p, many))
+                            } else {
+                                paper::table_i_total(p, 1).zip(paper::table_i_total(p, many))
+                            };
+                            match paper {
+                                Some((a1, a8)) => {
+                                    format!("{:6.2}x (paper {:4.2}x)", x / y, a1 / a8)
+                                }
+                                None => format!("{:6.2}x", x / y),
+                            }
+                        }
+                        _ => String::new(),
+                    };
+                    line.push_str(&format!(" | {s:>30}"));
+                }
+                println!("{line} ({many} cores)");
+            }
+        }
+    }
+}
