@@ -12,6 +12,7 @@
 //! controller sees it (region 5: inputs, fork, the four steps, join).
 
 use crate::mcl::{run_emulated, Inputs, MapInput, RunConfig, RunError, StepData};
+use emulator::counters::Counters;
 use kernels::init;
 use kernels::map::{GridGeometry, OccupancyGrid, FREE, OCCUPIED};
 use kernels::motion::OdomIncrement;
@@ -37,6 +38,8 @@ pub struct Case {
 pub struct Measured {
     pub steps: [f64; 4],
     pub total: f64,
+    /// Counters of each step on its slowest worker, summed over the updates (where the cycles go).
+    pub counters: [Counters; 4],
     /// Emulated instructions of the run (all cores), for the host speed report.
     pub instructions: u64,
 }
@@ -157,9 +160,18 @@ pub fn measure(case: &Case) -> Result<Measured, RunError> {
         regions::RESAMPLING,
         regions::POSE,
     ];
+    let slowest = |id: u32| -> Counters {
+        regions
+            .iter()
+            .filter(|r| r.id == id)
+            .max_by_key(|r| r.counters.cycles)
+            .map(|r| r.counters)
+            .unwrap_or_default()
+    };
     Ok(Measured {
         steps: ids.map(per_update),
         total: per_update(regions::STEP),
+        counters: ids.map(slowest),
         instructions: run.outcome.instructions(),
     })
 }

@@ -143,6 +143,7 @@ pub fn main(a: Args) -> Result<i32> {
         return Ok(0);
     }
     print_table(&a, &results, ns);
+    print_stalls(&results);
     let instructions: u64 = results.iter().map(|(_, m)| m.instructions).sum();
     println!(
         "host: {:.1} s for {} configurations ({:.0} million emulated instructions)",
@@ -226,5 +227,36 @@ fn print_table(a: &Args, results: &[(Case, Measured)], ns: impl Fn(f64, &Case) -
                 println!("{line} ({many} cores)");
             }
         }
+    }
+}
+
+/// Where the cycles of each step go, for the largest configuration on the most cores: the stall
+/// counters of the step's slowest worker as a share of its cycles.
+fn print_stalls(results: &[(Case, Measured)]) {
+    let Some((c, m)) = results.iter().max_by_key(|(c, _)| (c.cores, c.particles)) else {
+        return;
+    };
+    println!(
+        "where the cycles go ({} particles, {} cores, slowest worker; % of the step's cycles):",
+        c.particles, c.cores
+    );
+    println!(
+        "{:<12} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}",
+        "step", "IPC", "load-use", "tcdm", "fpu-wait", "fpu-dep", "l2-wait", "icache", "barrier"
+    );
+    for (step, k) in paper::STEPS.iter().zip(&m.counters) {
+        let pct = |v: u64| 100.0 * v as f64 / k.cycles.max(1) as f64;
+        println!(
+            "{:<12} {:>8.2} {:>8.1}% {:>8.1}% {:>8.1}% {:>8.1}% {:>8.1}% {:>8.1}% {:>8.1}%",
+            step,
+            k.instructions as f64 / k.cycles.max(1) as f64,
+            pct(k.load_stall),
+            pct(k.tcdm_contention),
+            pct(k.fpu_contention),
+            pct(k.fpu_stall),
+            pct(k.l2_wait),
+            pct(k.icache_stall),
+            pct(k.sleep),
+        );
     }
 }
