@@ -556,7 +556,7 @@ impl Machine {
                 true
             }
             _ => {
-                timing.trap(c, &mut h.counters);
+                timing.trap(c);
                 false
             }
         };

@@ -425,8 +425,7 @@ impl ClusterTiming {
     }
 
     /// A trap redirects the fetch: it costs a jump (EST: as a taken jump to `mtvec`).
-    pub fn trap(&mut self, c: usize, k: &mut Counters) {
-        let _ = k;
+    pub fn trap(&mut self, c: usize) {
         self.clock[c] += pl::JUMP;
     }
 }
