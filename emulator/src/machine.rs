@@ -329,12 +329,22 @@ impl Machine {
             };
             self.rr = if c + 1 == n { 0 } else { c + 1 };
             let limit = second.min(self.max_cycles.saturating_add(1));
+            if trace.is_none() {
+                // The fast loop may switch cores itself; whatever it returns, pick again.
+                let (c, step) = self.run_timed_until(c, limit);
+                match step {
+                    Step::Ran => {}
+                    Step::Slept => self.asleep[c] = true,
+                    Step::Stopped(e) => return e,
+                }
+                self.rescan = false;
+                if self.core_time(c) > self.max_cycles {
+                    return Exit::MaxCycles(self.max_cycles);
+                }
+                continue;
+            }
             loop {
-                let step = if trace.is_none() {
-                    self.run_timed_until(c, limit)
-                } else {
-                    self.step_timed(c, trace)
-                };
+                let step = self.step_timed(c, trace);
                 match step {
                     Step::Ran => {}
                     Step::Slept => {
@@ -361,8 +371,12 @@ impl Machine {
     /// timing is the core's own, so shared resources still see every request in time order) —
     /// in a tight loop over split borrows; system instructions, traps and bus attention take the
     /// general step.
+    ///
+    /// When the core reaches its limit and nothing changed the set of awake cores, the next core
+    /// is picked right here (same rule as the general scheduler) instead of returning; the result
+    /// says which core the returned step belongs to.
     #[inline(never)]
-    fn run_timed_until(&mut self, c: usize, limit: u64) -> Step {
+    fn run_timed_until(&mut self, mut c: usize, mut limit: u64) -> (usize, Step) {
         enum Exit {
             Done,
             Slow,
@@ -454,7 +468,34 @@ impl Machine {
                 exit
             };
             let step = match exit {
-                Exit::Done => return Step::Ran,
+                Exit::Done => {
+                    // Switch to the next core here unless the general loop has work to do.
+                    if self.bus.dma.active() || self.rescan {
+                        return (c, Step::Ran);
+                    }
+                    let n = self.harts.len();
+                    let (mut best_t, mut best_c, mut second) = (u64::MAX, usize::MAX, u64::MAX);
+                    let clock = &self.timing.as_ref().expect("timing mode").clock[..n];
+                    let mut k = self.rr;
+                    for _ in 0..n {
+                        let t = if self.asleep[k] { u64::MAX } else { clock[k] };
+                        if t < best_t {
+                            second = best_t;
+                            best_t = t;
+                            best_c = k;
+                        } else if t < second {
+                            second = t;
+                        }
+                        k = if k + 1 == n { 0 } else { k + 1 };
+                    }
+                    if best_c == usize::MAX || best_t > self.max_cycles {
+                        return (c, Step::Ran);
+                    }
+                    self.rr = if best_c + 1 == n { 0 } else { best_c + 1 };
+                    c = best_c;
+                    limit = second.min(self.max_cycles.saturating_add(1));
+                    continue;
+                }
                 Exit::Slow => self.step_timed(c, &mut None),
                 Exit::Attend(dst) => match self.attend(c, dst) {
                     Step::Ran if self.asleep[c] => Step::Slept,
@@ -462,10 +503,10 @@ impl Machine {
                 },
             };
             if !matches!(step, Step::Ran) || self.rescan {
-                return step;
+                return (c, step);
             }
             if self.core_time(c) >= limit {
-                return Step::Ran;
+                return (c, Step::Ran);
             }
         }
     }
