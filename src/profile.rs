@@ -19,7 +19,7 @@ use kernels::observation::Beam;
 use kernels::particles::{Particle, ParticleRead, SoaMut};
 use kernels::rng::Rng;
 use kernels::variant::Variant;
-use mailbox::{regions, MapPlacement, ParticlePlacement};
+use mailbox::{regions, MapPlacement, ParticleLayout, ParticlePlacement};
 
 /// One configuration to profile.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,6 +28,7 @@ pub struct Case {
     pub cores: u32,
     pub variant: Variant,
     pub placement: ParticlePlacement,
+    pub layout: ParticleLayout,
     pub steps: u32,
     pub beams: u32,
 }
@@ -123,6 +124,7 @@ pub fn inputs(case: &Case) -> Result<Inputs, String> {
 pub fn config(case: &Case) -> RunConfig {
     RunConfig {
         particles_at: case.placement,
+        layout: case.layout,
         map_at: MapPlacement::L1,
         ..RunConfig::new(case.variant, case.cores)
     }

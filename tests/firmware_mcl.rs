@@ -14,7 +14,7 @@ use kernels::rng::Rng;
 use kernels::variant::Variant;
 use mailbox::plan::{Memory, PlanError};
 use mailbox::status;
-use mailbox::{regions, MapPlacement, ParticlePlacement};
+use mailbox::{regions, MapPlacement, ParticleLayout, ParticlePlacement};
 use mclsim::mcl::{
     run_emulated, run_emulated_with, run_native, EmulatedRun, Inputs, MapInput, RunConfig,
     RunError, RunOptions, StepData,
@@ -109,10 +109,11 @@ fn bits(p: &Particle) -> [u32; 4] {
 /// Emulated and native runs agree bit for bit; returns the emulated run.
 fn check_bit_exact(cfg: &RunConfig, inp: &Inputs) -> EmulatedRun {
     let what = format!(
-        "{} x{} {} particles {} map {} {:?}",
+        "{} x{} {} particles {} {} map {} {:?}",
         cfg.variant.name(),
         cfg.cores,
         inp.particles.len(),
+        cfg.layout.name(),
         cfg.particles_at.name(),
         cfg.map_at.name(),
         cfg.draw
@@ -194,6 +195,44 @@ fn fp32qm_is_bit_exact_for_every_placement_on_1_and_8_cores() {
 #[test]
 fn fp16qm_is_bit_exact_for_every_placement_on_1_and_8_cores() {
     bit_exact_for(Variant::Fp16Qm);
+}
+
+/// The AoS layout: every variant, particles in L1, L2 and L2 streamed, 1 and 8 workers, bit
+/// for bit against the native AoS run, which is itself bit for bit the native SoA run (the
+/// layout changes where values live, never a value).
+#[test]
+fn aos_layout_is_bit_exact_for_every_variant_and_placement_on_1_and_8_cores() {
+    for variant in Variant::ALL {
+        for n in [256, 251] {
+            let inp = inputs(variant, n, 3);
+            for (p, m, d) in placements() {
+                if n == 251 && p != ParticlePlacement::L2Streamed {
+                    continue;
+                }
+                for cores in [1, 8] {
+                    let cfg = RunConfig {
+                        draw: d,
+                        layout: ParticleLayout::Aos,
+                        ..config(variant, cores, p, m)
+                    };
+                    let emu = check_bit_exact(&cfg, &inp);
+                    let soa = run_native(
+                        &RunConfig {
+                            layout: ParticleLayout::Soa,
+                            ..cfg
+                        },
+                        &inp,
+                    )
+                    .unwrap();
+                    assert_eq!(emu.steps, soa.steps, "{} {n} {p:?}", variant.name());
+                    for (a, b) in emu.particles.iter().zip(&soa.particles) {
+                        assert_eq!(bits(a), bits(b), "{} {n} {p:?}", variant.name());
+                    }
+                    assert_eq!(emu.layout.set_bytes as usize, n * 4 * variant.state_bytes());
+                }
+            }
+        }
+    }
 }
 
 #[test]

@@ -101,7 +101,7 @@ fn run(cfg: &Config) -> Result<(), Failure> {
 
 fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Result<(), Failure> {
     let (l1, l2) = (image::l1_arena(), image::l2_arena());
-    let set_bytes = 4 * layout.stride;
+    let set_bytes = layout.set_bytes;
 
     region_begin(regions::TRANSFER);
     let map_addr = match shape.map_at {
@@ -176,6 +176,7 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
             cores: shape.cores,
             sets,
             stride: layout.stride,
+            layout: shape.layout,
             front: s % 2,
             streamed: shape.particles_at == ParticlePlacement::L2Streamed,
             chunk: shape.chunk,

@@ -27,13 +27,15 @@ use kernels::driver::DrawSplit;
 use kernels::map::{DistanceCell, DistanceMap, GridGeometry};
 use kernels::motion::{self, MotionNoise, OdomIncrement};
 use kernels::observation::{self, GridBeam, ObservationModel};
-use kernels::particles::{Pose, Real, Soa, SoaMut};
+use kernels::particles::{
+    Aos, AosMut, ParticleRead, ParticleWrite, Pose, Real, Record, Soa, SoaMut,
+};
 use kernels::partition::{block_count, core_blocks, core_particles, core_share};
 use kernels::pose::{self, PoseSums};
 use kernels::resampling::{self, Plan};
 use kernels::rng::StepRng;
 use kernels::variant::VariantTypes;
-use mailbox::regions;
+use mailbox::{regions, ParticleLayout};
 
 use crate::hw::{region_begin, region_end};
 use crate::stream;
@@ -47,8 +49,10 @@ pub struct StepTask {
     pub cores: u32,
     /// Base addresses of particle sets A and B.
     pub sets: [u32; 2],
-    /// Bytes between the arrays of a set.
+    /// SoA: bytes between the arrays of a set; AoS: bytes per record.
     pub stride: u32,
+    /// Layout of the sets.
+    pub layout: ParticleLayout,
     /// Index of the front set (0 or 1).
     pub front: u32,
     /// Motion and observation stream the sets through L1 chunks.
@@ -98,7 +102,8 @@ pub struct StepResults {
     pub pose: Option<Pose>,
 }
 
-/// A particle set: four arrays of `n` values at `base + k stride`.
+/// A particle set at `base`: in SoA four arrays of `n` values at `base + k stride`, in AoS `n`
+/// records of `stride` bytes.
 #[derive(Clone, Copy)]
 pub struct SetPtr<E> {
     base: u32,
@@ -117,29 +122,92 @@ impl<E: Real> SetPtr<E> {
             _e: PhantomData,
         }
     }
-    /// Address of element `i` of array `k` (0 x, 1 y, 2 yaw, 3 w).
-    pub fn addr(&self, k: u32, i: usize) -> u32 {
-        self.base + k * self.stride + (i * E::BYTES) as u32
+    /// Address of the set.
+    pub fn base(&self) -> u32 {
+        self.base
     }
-    /// Bytes between arrays.
+    /// SoA: bytes between arrays; AoS: bytes per record.
     pub fn stride(&self) -> u32 {
         self.stride
     }
+}
+
+/// How the workers see a set in one layout (the kernels are generic over the views).
+pub trait SetLayout<E: Real> {
+    /// Read view of a whole set.
+    type Read<'a>: ParticleRead
+    where
+        E: 'a;
+    /// Writable view of some particles.
+    type Write<'a>: ParticleWrite
+    where
+        E: 'a;
     /// The whole set, read-only.
     ///
     /// # Safety
     /// No core writes the set while the view lives.
-    pub unsafe fn read<'a>(&self) -> Soa<'a, E> {
-        let a = |k| from_raw_parts(self.addr(k, 0) as *const E, self.n);
-        Soa::new(a(0), a(1), a(2), a(3))
-    }
+    unsafe fn read<'a>(set: &SetPtr<E>) -> Self::Read<'a>;
     /// The particles `r`, writable.
     ///
     /// # Safety
     /// No other view covers `r` while this one lives.
-    pub unsafe fn window<'a>(&self, r: Range<usize>) -> SoaMut<'a, E> {
-        let a = |k| from_raw_parts_mut(self.addr(k, r.start) as *mut E, r.len());
+    unsafe fn window<'a>(set: &SetPtr<E>, r: Range<usize>) -> Self::Write<'a>;
+    /// `m` particles packed at `buf` (a streamed chunk: SoA arrays of `m` values, array j at
+    /// `j m E::BYTES`; AoS `m` records).
+    ///
+    /// # Safety
+    /// The buffer holds `4 m` values and nothing else accesses it while the view lives.
+    unsafe fn chunk<'a>(buf: u32, m: usize) -> Self::Write<'a>;
+}
+
+/// Structure of arrays.
+pub struct SoaLayout;
+
+impl<E: Real> SetLayout<E> for SoaLayout {
+    type Read<'a>
+        = Soa<'a, E>
+    where
+        E: 'a;
+    type Write<'a>
+        = SoaMut<'a, E>
+    where
+        E: 'a;
+    unsafe fn read<'a>(set: &SetPtr<E>) -> Soa<'a, E> {
+        let a = |k: u32| from_raw_parts((set.base + k * set.stride) as *const E, set.n);
+        Soa::new(a(0), a(1), a(2), a(3))
+    }
+    unsafe fn window<'a>(set: &SetPtr<E>, r: Range<usize>) -> SoaMut<'a, E> {
+        let at = |k: u32| set.base + k * set.stride + (r.start * E::BYTES) as u32;
+        let a = |k| from_raw_parts_mut(at(k) as *mut E, r.len());
         SoaMut::new(a(0), a(1), a(2), a(3))
+    }
+    unsafe fn chunk<'a>(buf: u32, m: usize) -> SoaMut<'a, E> {
+        let a = |j: usize| from_raw_parts_mut((buf as usize + j * m * E::BYTES) as *mut E, m);
+        SoaMut::new(a(0), a(1), a(2), a(3))
+    }
+}
+
+/// Array of structures.
+pub struct AosLayout;
+
+impl<E: Real> SetLayout<E> for AosLayout {
+    type Read<'a>
+        = Aos<'a, E>
+    where
+        E: 'a;
+    type Write<'a>
+        = AosMut<'a, E>
+    where
+        E: 'a;
+    unsafe fn read<'a>(set: &SetPtr<E>) -> Aos<'a, E> {
+        Aos(from_raw_parts(set.base as *const Record<E>, set.n))
+    }
+    unsafe fn window<'a>(set: &SetPtr<E>, r: Range<usize>) -> AosMut<'a, E> {
+        let at = set.base as usize + r.start * core::mem::size_of::<Record<E>>();
+        AosMut(from_raw_parts_mut(at as *mut Record<E>, r.len()))
+    }
+    unsafe fn chunk<'a>(buf: u32, m: usize) -> AosMut<'a, E> {
+        AosMut(from_raw_parts_mut(buf as *mut Record<E>, m))
     }
 }
 
@@ -147,10 +215,13 @@ impl<E: Real> SetPtr<E> {
 pub extern "C" fn step_entry<V: VariantTypes>(arg: u32, core: u32) {
     // SAFETY: the controller forks with the address of a live task and keeps it until the join.
     let t = unsafe { &*(arg as *const StepTask) };
-    run::<V::State, V::Cell>(t, core as usize);
+    match t.layout {
+        ParticleLayout::Soa => run::<V::State, V::Cell, SoaLayout>(t, core as usize),
+        ParticleLayout::Aos => run::<V::State, V::Cell, AosLayout>(t, core as usize),
+    }
 }
 
-fn run<E: Real, C: DistanceCell>(t: &StepTask, k: usize) {
+fn run<E: Real, C: DistanceCell, L: SetLayout<E>>(t: &StepTask, k: usize) {
     let n = t.n as usize;
     let cores = t.cores as usize;
     let nb = block_count(n);
@@ -176,10 +247,10 @@ fn run<E: Real, C: DistanceCell>(t: &StepTask, k: usize) {
 
     region_begin(regions::MOTION);
     if t.streamed {
-        stream::motion(t, &front, mine.clone(), bufs);
+        stream::motion::<E, L>(t, &front, mine.clone(), bufs);
     } else {
         // SAFETY: each worker writes its own particles only.
-        let mut w = unsafe { front.window(mine.clone()) };
+        let mut w = unsafe { L::window(&front, mine.clone()) };
         motion::predict(&mut w, mine.start, &t.increment, &t.noise, &t.rng);
     }
     team_barrier(t.cores);
@@ -187,10 +258,10 @@ fn run<E: Real, C: DistanceCell>(t: &StepTask, k: usize) {
 
     region_begin(regions::OBSERVATION);
     if t.streamed {
-        stream::observe(t, &front, mine.clone(), bufs, &map, beams);
+        stream::observe::<E, C, L>(t, &front, mine.clone(), bufs, &map, beams);
     } else {
         // SAFETY: as for motion.
-        let mut w = unsafe { front.window(mine.clone()) };
+        let mut w = unsafe { L::window(&front, mine.clone()) };
         observation::weigh(&mut w, &map, beams, &t.model);
     }
     team_barrier(t.cores);
@@ -202,7 +273,7 @@ fn run<E: Real, C: DistanceCell>(t: &StepTask, k: usize) {
         // sums.
         let (f, out) = unsafe {
             (
-                front.read(),
+                L::read(&front),
                 from_raw_parts_mut(prefix.add(blocks.start), blocks.len()),
             )
         };
@@ -224,18 +295,18 @@ fn run<E: Real, C: DistanceCell>(t: &StepTask, k: usize) {
             (
                 addr_of!((*results).plan).read_volatile(),
                 from_raw_parts(prefix as *const f32, nb + 1),
-                front.read(),
+                L::read(&front),
             )
         };
         match t.draw {
             DrawSplit::BySource => {
                 let slots = plan.slots_for_blocks(prefix, &blocks);
-                let mut dst = unsafe { back.window(slots) };
+                let mut dst = unsafe { L::window(&back, slots) };
                 resampling::draw_by_source(&f, &plan, prefix, blocks.clone(), &mut dst);
             }
             DrawSplit::ByDestination => {
                 let slots = core_share(n, k, cores);
-                let mut dst = unsafe { back.window(slots.clone()) };
+                let mut dst = unsafe { L::window(&back, slots.clone()) };
                 resampling::draw_by_destination(&f, &plan, prefix, slots, &mut dst);
             }
         }
@@ -248,7 +319,7 @@ fn run<E: Real, C: DistanceCell>(t: &StepTask, k: usize) {
         // SAFETY: the front set is read-only; each worker writes its own blocks' sums.
         let (f, out) = unsafe {
             (
-                front.read(),
+                L::read(&front),
                 from_raw_parts_mut(pose_sums.add(blocks.start), blocks.len()),
             )
         };

@@ -33,13 +33,14 @@
 //! | 0x64 | `resolution` | f32 | host | metres per cell |
 //! | 0x68 | `origin_x` | f32 | host | world x of the outer corner of cell (0, 0) |
 //! | 0x6C | `origin_y` | f32 | host | world y of that corner |
-//! | 0x70 | `status` | u32 | firmware | [`crate::status`]; [`crate::status::NOT_STARTED`] in the image |
-//! | 0x74 | `error_detail` | u32 | firmware | which field, map error or update, by status |
-//! | 0x78 | `error_needed` | u32 | firmware | bytes needed (placement refused) |
-//! | 0x7C | `error_available` | u32 | firmware | bytes available (placement refused) |
-//! | 0x80 | `steps_done` | u32 | firmware | updates completed |
-//! | 0x84 | `final_particles` | u32 | firmware | address of the final particle set (SoA: x, y, yaw, w) |
-//! | 0x88 | `final_stride` | u32 | firmware | bytes from one of its arrays to the next |
+//! | 0x70 | `layout` | u32 | host | [`ParticleLayout`]: 0 structure of arrays, 1 array of structures |
+//! | 0x74 | `status` | u32 | firmware | [`crate::status`]; [`crate::status::NOT_STARTED`] in the image |
+//! | 0x78 | `error_detail` | u32 | firmware | which field, map error or update, by status |
+//! | 0x7C | `error_needed` | u32 | firmware | bytes needed (placement refused) |
+//! | 0x80 | `error_available` | u32 | firmware | bytes available (placement refused) |
+//! | 0x84 | `steps_done` | u32 | firmware | updates completed |
+//! | 0x88 | `final_particles` | u32 | firmware | address of the final particle set (in the configured layout) |
+//! | 0x8C | `final_stride` | u32 | firmware | SoA: bytes from one of its arrays (x, y, yaw, w) to the next; AoS: bytes per record |
 //!
 //! The inputs (initial particles, distance map, per-update odometry and beams) and the per-update
 //! outputs live in the L2 arena at the offsets of [`crate::plan::Layout`]; see
@@ -79,7 +80,7 @@ word_record! {
 }
 
 word_record! {
-    /// Run configuration, 0x18..0x70: written by the host before the run.
+    /// Run configuration, 0x18..0x74: written by the host before the run.
     pub struct Config {
         /// Interface version the host speaks; 0 = not configured.
         pub host_version: u32,
@@ -125,11 +126,13 @@ word_record! {
         pub origin_x: f32,
         /// World y of cell (0, 0)'s outer corner.
         pub origin_y: f32,
+        /// [`ParticleLayout`] code.
+        pub layout: u32,
     }
 }
 
 word_record! {
-    /// Outputs, 0x70..0x8C: written by the firmware.
+    /// Outputs, 0x74..0x90: written by the firmware.
     pub struct Output {
         /// [`crate::status`] code.
         pub status: u32,
@@ -156,7 +159,7 @@ pub struct Mailbox {
     pub header: Header,
     /// 0x18: configuration (host).
     pub config: Config,
-    /// 0x70: outputs (firmware).
+    /// 0x74: outputs (firmware).
     pub output: Output,
 }
 
@@ -222,6 +225,36 @@ impl ParticlePlacement {
             ParticlePlacement::L1 => "L1",
             ParticlePlacement::L2 => "L2",
             ParticlePlacement::L2Streamed => "L2+DMA",
+        }
+    }
+}
+
+/// How a particle set is laid out in memory (the same bytes either way: 4 N values).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ParticleLayout {
+    /// Structure of arrays: x, y, yaw and w arrays of N values, `stride` bytes apart.
+    #[default]
+    Soa,
+    /// Array of structures: N records (x, y, yaw, w) of 4 values each.
+    Aos,
+}
+
+impl ParticleLayout {
+    /// All layouts.
+    pub const ALL: [ParticleLayout; 2] = [ParticleLayout::Soa, ParticleLayout::Aos];
+    /// The mailbox code.
+    pub fn code(self) -> u32 {
+        self as u32
+    }
+    /// The layout of a mailbox code.
+    pub fn from_code(c: u32) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.code() == c)
+    }
+    /// A short name.
+    pub fn name(self) -> &'static str {
+        match self {
+            ParticleLayout::Soa => "soa",
+            ParticleLayout::Aos => "aos",
         }
     }
 }
@@ -304,11 +337,12 @@ mod tests {
         assert_eq!(o(offset_of!(Config, r_max)), 0x58);
         assert_eq!(o(offset_of!(Config, map_width)), 0x5C);
         assert_eq!(o(offset_of!(Config, origin_y)), 0x6C);
-        assert_eq!(offset_of!(Mailbox, output), 0x70);
+        assert_eq!(o(offset_of!(Config, layout)), 0x70);
+        assert_eq!(offset_of!(Mailbox, output), 0x74);
         let out = |f: usize| Mailbox::OUTPUT_OFFSET + f;
-        assert_eq!(out(offset_of!(Output, error_available)), 0x7C);
-        assert_eq!(out(offset_of!(Output, final_stride)), 0x88);
-        assert_eq!(Mailbox::BYTES, 0x8C);
+        assert_eq!(out(offset_of!(Output, error_available)), 0x80);
+        assert_eq!(out(offset_of!(Output, final_stride)), 0x8C);
+        assert_eq!(Mailbox::BYTES, 0x90);
     }
 
     #[test]
@@ -332,6 +366,10 @@ mod tests {
             assert_eq!(ParticlePlacement::from_code(p.code()), Some(p));
         }
         assert_eq!(MapPlacement::from_code(2), None);
+        for l in ParticleLayout::ALL {
+            assert_eq!(ParticleLayout::from_code(l.code()), Some(l));
+        }
+        assert_eq!(ParticleLayout::from_code(2), None);
         assert_eq!(
             draw_from_code(draw_code(DrawSplit::BySource)),
             Some(DrawSplit::BySource)

@@ -7,8 +7,8 @@
 //!
 //! | buffer | bytes | when |
 //! |---|---|---|
-//! | particle set A | 4 `stride` | always: the initial set; the final set for the L1 placement |
-//! | particle set B | 4 `stride` | particles in L2 (plain or streamed) |
+//! | particle set A | `set_bytes` | always: the initial set; the final set for the L1 placement |
+//! | particle set B | `set_bytes` | particles in L2 (plain or streamed) |
 //! | distance map | (w h + 1) cell bytes | always (the L1 placement copies it in) |
 //! | `steps_in` | 16 per update | always |
 //! | `beams` | 8 `max_beams` per update | always |
@@ -18,14 +18,17 @@
 //!
 //! | buffer | bytes | when |
 //! |---|---|---|
-//! | particle sets A and B | 8 `stride` | particles in L1 |
+//! | particle sets A and B | 2 `set_bytes` | particles in L1 |
 //! | distance map | (w h + 1) cell bytes | map in L1 |
 //! | DMA chunk buffers | 2 per worker, 4 rows of `chunk` values each | streamed placement |
 //! | block weight sums / prefix | 4 (blocks + 1) | always |
 //! | block pose sums | 20 blocks | always |
 //! | grid beams | one copy per worker, `beam_stride` apart | always |
 //!
-//! `stride` = N x (4 or 2 bytes) rounded up to 4; every buffer starts on an 8-byte boundary.
+//! Structure of arrays: `stride` = N x (4 or 2 bytes) rounded up to 4 (bytes from one array
+//! to the next), `set_bytes` = 4 `stride`. Array of structures: `stride` = the record, 4 x (4 or
+//! 2 bytes), `set_bytes` = N `stride`; the chunk buffers have the same size in both layouts.
+//! Every buffer starts on an 8-byte boundary.
 //! Each worker reads the update's beams from its own copy: all workers walk the beams in the
 //! same order at about the same time, and one shared copy would put their loads on the same
 //! TCDM bank (one grant per cycle). `beam_stride` = 8 `max_beams` rounded up to the 64-byte
@@ -44,7 +47,8 @@ use kernels::rng::MAX_PARTICLES;
 use kernels::variant::Variant;
 
 use crate::layout::{
-    draw_from_code, variant_from_code, Config, Header, MapPlacement, ParticlePlacement, MAX_BEAMS,
+    draw_from_code, variant_from_code, Config, Header, MapPlacement, ParticleLayout,
+    ParticlePlacement, MAX_BEAMS,
 };
 use crate::records::{BeamIn, StepIn, StepOut};
 use crate::status::{self, map_error_code, Field};
@@ -65,6 +69,8 @@ pub struct Shape {
     pub particles_at: ParticlePlacement,
     /// Where the map lives.
     pub map_at: MapPlacement,
+    /// How the particle sets are laid out.
+    pub layout: ParticleLayout,
     /// How resampling is split.
     pub draw: DrawSplit,
     /// Particles per DMA chunk (streamed placement; 0 otherwise).
@@ -100,6 +106,9 @@ impl Shape {
         };
         let Some(draw) = draw_from_code(c.draw) else {
             return bad(Field::Draw);
+        };
+        let Some(layout) = ParticleLayout::from_code(c.layout) else {
+            return bad(Field::Layout);
         };
         let chunk = if particles_at == ParticlePlacement::L2Streamed {
             let bytes = 4 * c.chunk as u64 * variant.state_bytes() as u64;
@@ -137,6 +146,7 @@ impl Shape {
             cores: c.cores,
             particles_at,
             map_at,
+            layout,
             draw,
             chunk,
             steps: c.steps,
@@ -251,8 +261,11 @@ pub struct Span {
 /// Where every buffer of a run goes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Layout {
-    /// Bytes from one array of a particle set to the next (x, y, yaw, w).
+    /// SoA: bytes from one array of a particle set to the next (x, y, yaw, w); AoS: bytes of
+    /// one particle record.
     pub stride: u32,
+    /// Bytes of one particle set.
+    pub set_bytes: u32,
     /// L2: particle sets A (initial, and final for the L1 placement) and B (L2 placements).
     pub l2_particles: [Span; 2],
     /// L2: the distance map.
@@ -311,8 +324,10 @@ fn round4(x: u64) -> u64 {
 pub fn plan(shape: &Shape, cap: &Capacity) -> Result<Layout, PlanError> {
     let n = shape.particles as u64;
     let eb = shape.variant.state_bytes() as u64;
-    let stride = round4(n * eb);
-    let set = 4 * stride;
+    let (stride, set) = match shape.layout {
+        ParticleLayout::Soa => (round4(n * eb), 4 * round4(n * eb)),
+        ParticleLayout::Aos => (4 * eb, 4 * eb * n),
+    };
     let map = (shape.geometry.cells() as u64 + 1) * shape.variant.distance_cell_bytes() as u64;
     let steps = shape.steps as u64;
     let in_l1 = shape.particles_at == ParticlePlacement::L1;
@@ -358,6 +373,7 @@ pub fn plan(shape: &Shape, cap: &Capacity) -> Result<Layout, PlanError> {
     }
     Ok(Layout {
         stride: stride as u32,
+        set_bytes: set as u32,
         l2_particles: [span(l2a), span(l2b)],
         l2_map: span(l2_map),
         steps_in: span(steps_in),
@@ -405,6 +421,7 @@ mod tests {
             resolution: 0.05,
             origin_x: 0.0,
             origin_y: 0.0,
+            layout: 0,
         }
     }
 
@@ -431,6 +448,15 @@ mod tests {
         assert_eq!(l.steps_out.len, 200);
         assert_eq!(l.beam_stride, 136);
         assert_eq!(l.l1_total, l.grid_beams.offset + 8 * 136);
+        let aos = Config { layout: 1, ..c };
+        let la = plan(&Shape::from_config(&aos).unwrap(), &CAP).unwrap();
+        assert_eq!((la.stride, la.set_bytes), (8, 8000));
+        assert_eq!(la.l1_particles[1].offset, 8000);
+        assert_eq!(la.l1_total, l.l1_total);
+        assert_eq!(
+            Shape::from_config(&Config { layout: 2, ..c }),
+            Err(PlanError::Config(Field::Layout))
+        );
         let s = config(
             1000,
             Variant::Fp32,

@@ -63,10 +63,12 @@ pub enum Field {
     Noise = 9,
     /// `sigma_obs` is not a positive finite number.
     SigmaObs = 10,
+    /// `layout` is not a [`crate::ParticleLayout`] code.
+    Layout = 11,
 }
 
 impl Field {
-    const ALL: [Field; 10] = [
+    const ALL: [Field; 11] = [
         Field::Particles,
         Field::Cores,
         Field::Variant,
@@ -77,6 +79,7 @@ impl Field {
         Field::MaxBeams,
         Field::Noise,
         Field::SigmaObs,
+        Field::Layout,
     ];
     /// The code in `error_detail`.
     pub fn code(self) -> u32 {
@@ -99,6 +102,7 @@ impl Field {
             Field::MaxBeams => "max_beams",
             Field::Noise => "sigma_forward/sigma_lateral/sigma_rotation",
             Field::SigmaObs => "sigma_obs",
+            Field::Layout => "layout",
         }
     }
 }

@@ -7,7 +7,7 @@
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use kernels::variant::Variant;
-use mailbox::ParticlePlacement;
+use mailbox::{ParticleLayout, ParticlePlacement};
 use mclsim::paper;
 use mclsim::profile::{measure, Case, Measured};
 use rayon::prelude::*;
@@ -28,6 +28,10 @@ pub struct Args {
     /// or dma (L2, streamed through L1 by double-buffered DMA).
     #[arg(long, default_value = "auto")]
     placement: String,
+    /// Particle layout: soa (structure of arrays, the firmware's default) or aos (array of
+    /// structures).
+    #[arg(long, default_value = "soa")]
+    layout: String,
     /// MCL updates to run (the figures are averages per update).
     #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=64))]
     steps: u32,
@@ -69,6 +73,10 @@ pub fn main(a: Args) -> Result<i32> {
     if let Some(&p) = a.particles.iter().find(|&&p| p == 0 || p % 8 != 0) {
         bail!("--particles {p}: the particle count must be a positive multiple of 8");
     }
+    let layout = ParticleLayout::ALL
+        .into_iter()
+        .find(|l| l.name() == a.layout)
+        .with_context(|| format!("unknown layout `{}` (soa, aos)", a.layout))?;
     let mut cases = Vec::new();
     for &particles in &a.particles {
         for &cores in &a.cores {
@@ -77,6 +85,7 @@ pub fn main(a: Args) -> Result<i32> {
                 cores,
                 variant,
                 placement: placement_for(&a.placement, particles)?,
+                layout,
                 steps: a.steps,
                 beams: a.beams,
             });
@@ -134,7 +143,8 @@ pub fn main(a: Args) -> Result<i32> {
                 };
                 rows.push(json!({
                     "particles": c.particles, "cores": c.cores, "variant": c.variant.name(),
-                    "placement": placement_name(c.placement), "beams": c.beams, "step": step,
+                    "placement": placement_name(c.placement), "layout": c.layout.name(),
+                    "beams": c.beams, "step": step,
                     "cycles": cy, "ns_per_particle": ns(cy, c), "paper_ns_per_particle": paper,
                 }));
             }
@@ -160,9 +170,9 @@ fn print_table(a: &Args, results: &[(Case, Measured)], ns: impl Fn(f64, &Case) -
             .find(|(k, _)| k.particles == p && k.cores == c)
     };
     println!(
-        "ns per particle at 400 MHz, variant {}, {} beams per update, {} updates; \
+        "ns per particle at 400 MHz, variant {}, layout {}, {} beams per update, {} updates; \
          each cell: emulated (paper Table I, ratio emulated/paper)",
-        a.variant, a.beams, a.steps
+        a.variant, a.layout, a.beams, a.steps
     );
     let mut head = format!("{:<20}", "step");
     for &p in &a.particles {

@@ -12,7 +12,9 @@ use kernels::particles::{Particle, Pose};
 use kernels::variant::Variant;
 use mailbox::plan::{Capacity, Layout};
 use mailbox::records::{BeamIn, StepIn, StepOut};
-use mailbox::{status, Header, Mailbox, MAGIC, STACKS, STACK_BYTES, SYMBOL, VERSION};
+use mailbox::{
+    status, Header, Mailbox, ParticleLayout, MAGIC, STACKS, STACK_BYTES, SYMBOL, VERSION,
+};
 
 use super::inputs::{Inputs, RunConfig, StepOutput};
 use super::RunError;
@@ -123,7 +125,7 @@ pub fn run_emulated_with(
         Err(_) => None,
     };
     if let Some(l) = &layout {
-        write_inputs(&mut m, header.l2_arena, l, config.variant, inputs)?;
+        write_inputs(&mut m, header.l2_arena, l, config, inputs)?;
     }
     let mut cfg = [0u8; mailbox::Config::BYTES];
     config.mailbox_config(inputs).write_le(&mut cfg);
@@ -154,6 +156,7 @@ pub fn run_emulated_with(
         &m,
         out.final_particles,
         out.final_stride,
+        config.layout,
         config.variant,
         inputs.particles.len(),
     )?;
@@ -191,17 +194,18 @@ fn write_inputs(
     m: &mut Machine,
     arena: u32,
     l: &Layout,
-    variant: Variant,
+    config: &RunConfig,
     inputs: &Inputs,
 ) -> Result<(), RunError> {
-    let mut set = vec![0u8; 4 * l.stride as usize];
+    let variant = config.variant;
+    let mut set = vec![0u8; l.set_bytes as usize];
     let eb = variant.state_bytes();
     for (i, p) in inputs.particles.iter().enumerate() {
         for (k, v) in [p.pose.x, p.pose.y, p.pose.yaw, p.w]
             .into_iter()
             .enumerate()
         {
-            let at = k * l.stride as usize + i * eb;
+            let at = value_at(config.layout, l.stride as usize, eb, k, i);
             set[at..at + eb].copy_from_slice(&state_bytes(variant, v));
         }
     }
@@ -240,19 +244,29 @@ fn read_steps(
         .collect())
 }
 
+/// Byte offset of value k (0 x, 1 y, 2 yaw, 3 w) of particle i in a set of `layout` with
+/// `stride` (SoA: bytes between arrays; AoS: bytes per record).
+fn value_at(layout: ParticleLayout, stride: usize, eb: usize, k: usize, i: usize) -> usize {
+    match layout {
+        ParticleLayout::Soa => k * stride + i * eb,
+        ParticleLayout::Aos => i * stride + k * eb,
+    }
+}
+
 fn read_particles(
     m: &Machine,
     at: u32,
     stride: u32,
+    layout: ParticleLayout,
     variant: Variant,
     n: usize,
 ) -> Result<Vec<Particle>, RunError> {
     let eb = variant.state_bytes();
-    let arrays: Vec<Vec<u8>> = (0..4)
-        .map(|k| read(m, at + k * stride, n * eb))
-        .collect::<Result<_, _>>()?;
+    let len = value_at(layout, stride as usize, eb, 3, n.max(1) - 1) + eb;
+    let set = read(m, at, len)?;
     let value = |k: usize, i: usize| {
-        let b = &arrays[k][i * eb..(i + 1) * eb];
+        let o = value_at(layout, stride as usize, eb, k, i);
+        let b = &set[o..o + eb];
         match variant {
             Variant::Fp16Qm => F16(u16::from_le_bytes([b[0], b[1]])).to_f32(),
             _ => f32::from_le_bytes([b[0], b[1], b[2], b[3]]),

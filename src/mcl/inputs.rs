@@ -11,7 +11,7 @@ use kernels::particles::{Particle, Pose};
 use kernels::variant::Variant;
 use mailbox::layout::{draw_code, variant_code};
 use mailbox::plan::{plan, Capacity, Layout, PlanError, Shape};
-use mailbox::{MapPlacement, ParticlePlacement, VERSION};
+use mailbox::{MapPlacement, ParticleLayout, ParticlePlacement, VERSION};
 
 /// Particles per DMA chunk unless configured otherwise.
 pub const DEFAULT_CHUNK: u32 = 64;
@@ -27,6 +27,8 @@ pub struct RunConfig {
     pub particles_at: ParticlePlacement,
     /// Where the map lives.
     pub map_at: MapPlacement,
+    /// How the particle sets are laid out (SoA or AoS).
+    pub layout: ParticleLayout,
     /// How resampling is split among the workers.
     pub draw: DrawSplit,
     /// Particles per DMA chunk (streamed placement).
@@ -42,8 +44,8 @@ pub struct RunConfig {
 }
 
 impl RunConfig {
-    /// A configuration with the paper's parameters, everything in L1, resampling split by
-    /// destination.
+    /// A configuration with the paper's parameters, everything in L1, the default particle
+    /// layout, resampling split by destination.
     pub fn new(variant: Variant, cores: u32) -> Self {
         let p = kernels::params::MclParams::default();
         RunConfig {
@@ -51,6 +53,7 @@ impl RunConfig {
             cores,
             particles_at: ParticlePlacement::L1,
             map_at: MapPlacement::L1,
+            layout: ParticleLayout::default(),
             draw: DrawSplit::ByDestination,
             chunk: DEFAULT_CHUNK,
             seed: 1,
@@ -86,6 +89,7 @@ impl RunConfig {
             resolution: g.resolution,
             origin_x: g.origin_x,
             origin_y: g.origin_y,
+            layout: self.layout.code(),
         }
     }
 

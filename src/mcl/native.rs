@@ -7,11 +7,15 @@
 use kernels::driver::{run_step, StepInput, StepScratch};
 use kernels::map::DistanceMap;
 use kernels::observation::{to_grid_beams, GridBeam, ObservationModel};
-use kernels::particles::{DoubleBuffer, Particle, ParticleRead, ParticleWrite, SoaBuffers, SoaMut};
+use kernels::particles::{
+    AosBuffers, AosMut, DoubleBuffer, Particle, ParticleRead, ParticleWrite, Record, SoaBuffers,
+    SoaMut,
+};
 use kernels::partition::block_count;
 use kernels::pose::PoseSums;
 use kernels::rng::Rng;
 use kernels::variant::{Fp16Qm, Fp32, Fp32Qm, Variant, VariantTypes};
+use mailbox::ParticleLayout;
 
 use super::inputs::{DistanceCells, Inputs, RunConfig, StepOutput};
 use super::RunError;
@@ -44,18 +48,42 @@ fn native<V: VariantTypes>(
     cells: &[V::Cell],
 ) -> Result<NativeRun, RunError> {
     let n = inputs.particles.len();
-    let mut a: [Vec<V::State>; 4] = std::array::from_fn(|_| vec![V::State::default(); n]);
-    let mut b: [Vec<V::State>; 4] = std::array::from_fn(|_| vec![V::State::default(); n]);
-    {
-        let [x, y, t, w] = &mut a;
-        let mut init = SoaMut::new(x, y, t, w);
-        for (i, p) in inputs.particles.iter().enumerate() {
-            init.set(i, *p);
+    match config.layout {
+        ParticleLayout::Soa => {
+            let mut a: [Vec<V::State>; 4] = std::array::from_fn(|_| vec![V::State::default(); n]);
+            let mut b: [Vec<V::State>; 4] = std::array::from_fn(|_| vec![V::State::default(); n]);
+            {
+                let [x, y, t, w] = &mut a;
+                let mut init = SoaMut::new(x, y, t, w);
+                for (i, p) in inputs.particles.iter().enumerate() {
+                    init.set(i, *p);
+                }
+            }
+            let [a0, a1, a2, a3] = &mut a;
+            let [b0, b1, b2, b3] = &mut b;
+            let mut bufs = SoaBuffers::new([a0, a1, a2, a3], [b0, b1, b2, b3]);
+            steps::<V, _>(config, inputs, cells, &mut bufs)
+        }
+        ParticleLayout::Aos => {
+            let mut a = vec![Record::<V::State>::default(); n];
+            let mut b = a.clone();
+            let mut init = AosMut(&mut a);
+            for (i, p) in inputs.particles.iter().enumerate() {
+                init.set(i, *p);
+            }
+            let mut bufs = AosBuffers::new(&mut a, &mut b);
+            steps::<V, _>(config, inputs, cells, &mut bufs)
         }
     }
-    let [a0, a1, a2, a3] = &mut a;
-    let [b0, b1, b2, b3] = &mut b;
-    let mut bufs = SoaBuffers::new([a0, a1, a2, a3], [b0, b1, b2, b3]);
+}
+
+fn steps<V: VariantTypes, B: DoubleBuffer>(
+    config: &RunConfig,
+    inputs: &Inputs,
+    cells: &[V::Cell],
+    bufs: &mut B,
+) -> Result<NativeRun, RunError> {
+    let n = inputs.particles.len();
     let map = DistanceMap::from_cells(inputs.map.geometry, inputs.map.r_max, cells)
         .map_err(|e| RunError::Input(format!("bad map: {e:?}")))?;
     let model = ObservationModel::new(config.sigma_obs, &map);
@@ -80,7 +108,7 @@ fn native<V: VariantTypes>(
             pose: &mut pose,
         };
         let r = run_step(
-            &mut bufs,
+            bufs,
             &input,
             config.cores as usize,
             config.draw,
