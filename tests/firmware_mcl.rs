@@ -197,12 +197,16 @@ fn fp16qm_is_bit_exact_for_every_placement_on_1_and_8_cores() {
     bit_exact_for(Variant::Fp16Qm);
 }
 
-/// The AoS layout: every variant, particles in L1, L2 and L2 streamed, 1 and 8 workers, bit
-/// for bit against the native AoS run, which is itself bit for bit the native SoA run (the
-/// layout changes where values live, never a value).
+/// Both layouts (the sweeps above use the default, AoS): every variant, particles in L1, L2 and
+/// L2 streamed, 1 and 8 workers, bit for bit against the native run in the same layout, which
+/// is itself bit for bit the native run in the other layout (the layout changes where values
+/// live, never a value).
 #[test]
-fn aos_layout_is_bit_exact_for_every_variant_and_placement_on_1_and_8_cores() {
-    for variant in Variant::ALL {
+fn both_layouts_are_bit_exact_for_every_variant_and_placement_on_1_and_8_cores() {
+    for (variant, layout) in Variant::ALL
+        .into_iter()
+        .flat_map(|v| ParticleLayout::ALL.map(|l| (v, l)))
+    {
         for n in [256, 251] {
             let inp = inputs(variant, n, 3);
             for (p, m, d) in placements() {
@@ -212,23 +216,33 @@ fn aos_layout_is_bit_exact_for_every_variant_and_placement_on_1_and_8_cores() {
                 for cores in [1, 8] {
                     let cfg = RunConfig {
                         draw: d,
-                        layout: ParticleLayout::Aos,
+                        layout,
                         ..config(variant, cores, p, m)
                     };
                     let emu = check_bit_exact(&cfg, &inp);
-                    let soa = run_native(
+                    let other = match layout {
+                        ParticleLayout::Soa => ParticleLayout::Aos,
+                        ParticleLayout::Aos => ParticleLayout::Soa,
+                    };
+                    let what = format!("{} {n} {layout:?} {p:?}", variant.name());
+                    let o = run_native(
                         &RunConfig {
-                            layout: ParticleLayout::Soa,
+                            layout: other,
                             ..cfg
                         },
                         &inp,
                     )
                     .unwrap();
-                    assert_eq!(emu.steps, soa.steps, "{} {n} {p:?}", variant.name());
-                    for (a, b) in emu.particles.iter().zip(&soa.particles) {
-                        assert_eq!(bits(a), bits(b), "{} {n} {p:?}", variant.name());
+                    assert_eq!(emu.steps, o.steps, "{what}");
+                    for (a, b) in emu.particles.iter().zip(&o.particles) {
+                        assert_eq!(bits(a), bits(b), "{what}");
                     }
-                    assert_eq!(emu.layout.set_bytes as usize, n * 4 * variant.state_bytes());
+                    let eb = variant.state_bytes();
+                    let set = match layout {
+                        ParticleLayout::Soa => 4 * (n * eb).div_ceil(4) * 4,
+                        ParticleLayout::Aos => 4 * n * eb,
+                    };
+                    assert_eq!(emu.layout.set_bytes as usize, set, "{what}");
                 }
             }
         }

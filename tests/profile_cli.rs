@@ -32,6 +32,7 @@ fn json_rows_for_each_configuration_and_step() {
             for r in [one, eight] {
                 assert_eq!(r["variant"], "fp32");
                 assert_eq!(r["placement"], "l1");
+                assert_eq!(r["layout"], "aos");
                 assert_eq!(r["beams"], 16);
                 assert!(r["cycles"].as_f64().unwrap() > 0.0, "{r}");
                 assert!(r["paper_ns_per_particle"].as_f64().unwrap() > 0.0, "{r}");
@@ -84,6 +85,7 @@ fn impossible_configurations_are_refused() {
         (vec!["--particles", "100"], "multiple of 8"),
         (vec!["--cores", "9"], "worker cores are 1 to 8"),
         (vec!["--placement", "l3"], "unknown placement"),
+        (vec!["--layout", "soaos"], "unknown layout"),
     ] {
         let mut a = vec!["profile"];
         a.extend(args.iter());

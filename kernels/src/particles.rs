@@ -5,14 +5,58 @@
 //! [`ParticleRead`] and [`ParticleWrite`], always as f32 values; the layout and the storage type
 //! are the view's business:
 //!
-//! - structure of arrays ([`Soa`], [`SoaMut`]): four separate slices x, y, yaw, w (the default);
-//! - array of structures ([`Aos`], [`AosMut`]): one slice of [`Record`]s.
+//! - structure of arrays ([`Soa`], [`SoaMut`]): four separate slices x, y, yaw, w;
+//! - array of structures ([`Aos`], [`AosMut`]): one slice of [`Record`]s (the firmware's
+//!   default, see below).
 //!
 //! The element type is [`Real`]: `f32` (variants fp32, fp32qm) or [`F16`] (fp16qm, rounded to
 //! nearest even on every store). A view can be a window: a kernel run by core k of n gets a view
 //! over its own particles only, so cores never share a mutable slice. Resampling double-buffers
 //! the state ([`SoaBuffers`], [`AosBuffers`]): it reads the front set and writes the back set,
 //! then the two swap.
+//!
+//! # Choice of layout: array of structures
+//!
+//! The firmware runs either layout (mailbox field `layout`, 0 SoA, 1 AoS) with bit-identical
+//! results; the default is AoS because it was faster in every configuration measured with the
+//! `mclsim profile` scenario (16 beams, 4 updates; ns per particle per update at 400 MHz,
+//! `mclsim profile --particles 256,4096 --cores 1,8 --variant V --layout L`):
+//!
+//! | variant | particles | cores | SoA total | AoS total | AoS vs SoA |
+//! |---|---|---|---|---|---|
+//! | fp32 | 256 (L1) | 1 | 3380 | 3262 | -3.5 % |
+//! | fp32 | 256 (L1) | 8 | 603 | 581 | -3.6 % |
+//! | fp32 | 4096 (L2) | 1 | 4011 | 3903 | -2.7 % |
+//! | fp32 | 4096 (L2) | 8 | 577 | 563 | -2.4 % |
+//! | fp16qm | 256 (L1) | 1 | 3428 | 3415 | -0.4 % |
+//! | fp16qm | 256 (L1) | 8 | 588 | 583 | -0.9 % |
+//! | fp16qm | 4096 (L2) | 1 | 4066 | 4055 | -0.3 % |
+//! | fp16qm | 4096 (L2) | 8 | 565 | 564 | -0.2 % |
+//!
+//! Where the difference comes from (per-region counters of the firmware, slowest worker, per
+//! update):
+//!
+//! - motion (-1.5 to -3 %, both variants): a particle's x, y, yaw are one base address plus
+//!   constant offsets instead of three arrays, so fewer address computations and loads
+//!   (fp32, 256, 1 core: 4,649 -> 3,875 loads, 3,844 -> 3,076 load stalls, 85.8 k -> 83.2 k
+//!   instructions);
+//! - resampling (fp32 -7 to -17 %): the draw copies a whole particle from a random source, one
+//!   record instead of four scattered values (fp32, 256, 1 core: 17.7 k -> 13.9 k instructions,
+//!   215 -> 13 load stalls; 8 cores: TCDM contention 259 -> 151); for fp16qm it is neutral
+//!   (+1 to +1.5 % at 1 core, equal at 8);
+//! - pose (-3 to -14 %): the weighted sums read x, y, yaw, w of each particle; with one record
+//!   the loads come from one base and are scheduled ahead of their use, so load stalls all but
+//!   vanish, in L1 and in L2 (fp32, 256, 1 core: 103 -> 4; 4096: 1,543 -> 4; fp16qm 4096:
+//!   16,388 -> 4), and TCDM contention on 8 cores falls (fp32 256: 185 -> 39; the four SoA
+//!   arrays are a multiple of the 64-byte bank period apart for these counts);
+//! - observation (the largest step): within +-1.7 %, the beam loop dominates and reads the pose
+//!   once per particle; fp32 is about 1 % faster with AoS, fp16qm 1.3 to 1.7 % slower (the
+//!   same loads and fewer instructions, slightly more FPU stalls, more barrier sleep at 8
+//!   cores); motion, resampling and pose more than make up for it.
+//!
+//! With particles streamed by DMA (L2+DMA) an AoS chunk is one contiguous transfer, but the
+//! write-back moves whole records (SoA stores only the rows the kernel changed); that placement
+//! is not the paper's and was not part of the choice.
 
 use crate::fp16::F16;
 

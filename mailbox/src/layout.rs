@@ -229,13 +229,15 @@ impl ParticlePlacement {
     }
 }
 
-/// How a particle set is laid out in memory (the same bytes either way: 4 N values).
+/// How a particle set is laid out in memory (4 N values either way; SoA pads each array to 4
+/// bytes).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum ParticleLayout {
     /// Structure of arrays: x, y, yaw and w arrays of N values, `stride` bytes apart.
-    #[default]
     Soa,
-    /// Array of structures: N records (x, y, yaw, w) of 4 values each.
+    /// Array of structures: N records (x, y, yaw, w) of 4 values each. The default: faster
+    /// than SoA in every measured configuration (`kernels::particles` has the figures).
+    #[default]
     Aos,
 }
 

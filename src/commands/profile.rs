@@ -28,9 +28,9 @@ pub struct Args {
     /// or dma (L2, streamed through L1 by double-buffered DMA).
     #[arg(long, default_value = "auto")]
     placement: String,
-    /// Particle layout: soa (structure of arrays, the firmware's default) or aos (array of
-    /// structures).
-    #[arg(long, default_value = "soa")]
+    /// Particle layout: aos (array of structures, the firmware's default: the faster) or soa
+    /// (structure of arrays).
+    #[arg(long, default_value = "aos")]
     layout: String,
     /// MCL updates to run (the figures are averages per update).
     #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=64))]
