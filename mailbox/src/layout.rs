@@ -33,7 +33,7 @@
 //! | 0x64 | `resolution` | f32 | host | metres per cell |
 //! | 0x68 | `origin_x` | f32 | host | world x of the outer corner of cell (0, 0) |
 //! | 0x6C | `origin_y` | f32 | host | world y of that corner |
-//! | 0x70 | `layout` | u32 | host | [`ParticleLayout`]: 0 structure of arrays, 1 array of structures |
+//! | 0x70 | `layout` | u32 | host | [`ParticleLayout`]: 0 structure of arrays, 1 array of structures (the host's default, measured faster) |
 //! | 0x74 | `status` | u32 | firmware | [`crate::status`]; [`crate::status::NOT_STARTED`] in the image |
 //! | 0x78 | `error_detail` | u32 | firmware | which field, map error or update, by status |
 //! | 0x7C | `error_needed` | u32 | firmware | bytes needed (placement refused) |
