@@ -20,12 +20,18 @@ struct Cli {
 enum Command {
     /// Run a bare-metal RV32IMAFC(+Zfh, CORE-V) ELF program on the emulated cluster.
     Run(commands::run::Args),
+    /// Global localization accuracy on simulated flights (success rate, ATE, convergence time).
+    Localize(commands::localize::Args),
+    /// Fit the simulated ToF and odometry models on real recordings and print the numbers.
+    FitSensors(commands::fit_sensors::Args),
 }
 
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(a) => commands::run::main(a),
+        Command::Localize(a) => commands::localize::main(a),
+        Command::FitSensors(a) => commands::fit_sensors::main(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

@@ -1,3 +1,5 @@
 //! One module per subcommand of the `mclsim` tool.
 
+pub mod fit_sensors;
+pub mod localize;
 pub mod run;

@@ -1,0 +1,298 @@
+//! `mclsim localize`: global localization accuracy like the paper's section IV-B. For every
+//! configuration (particle count x variant x sensor count) the kernels localize every sequence
+//! with every seed natively (rayon, one run per thread), starting from particles uniform over
+//! the free space; the table gives success rate, ATE after convergence (RMSE and mean, pooled
+//! over successful runs) and mean time to convergence.
+//!
+//! sigma_obs: the paper's "sigma_obs = 2.0" has no unit. Read as metres the likelihood is nearly
+//! flat (16 beams at r_max = 1.5 m from any wall keep e^-4.5 of a perfect particle's weight), so
+//! global localization in the 31.2 m^2 map converges slowly or not at all; read as cells (the
+//! distance transform of the lineage's code is in cells), 2 cells = 0.1 m. On the standard
+//! sequences 0.1 m converges and tracks (see the README table); 2.0 m rarely converges. The
+//! default is therefore 0.1 m, and `--sigma-obs` sets any value.
+//!
+//! By default the six standard simulated sequences run in the maze map; `--map` with
+//! `--sequence-dir` localizes recorded or user sequences (format: `scenario::sequence`) in a
+//! user map; `--write-scenario DIR` writes the maze map (PGM + YAML) and the standard sequences.
+
+use anyhow::{bail, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use kernels::params::MclParams;
+use kernels::variant::Variant;
+use mclsim::eval::metrics::{convergence_curve, evaluate, summarize, RunMetrics};
+use mclsim::eval::plots;
+use mclsim::eval::runner::{run, RunConfig, World, DEFAULT_SIGMA_OBS};
+use mclsim::eval::scenarios::{standard_set, COUNT};
+use mclsim::scenario::map_io::{read_map, write_map};
+use mclsim::scenario::maze::world;
+use mclsim::scenario::sequence::{self, Sequence};
+use rayon::prelude::*;
+use serde_json::json;
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Particle counts, comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "64,256,1024,4096,16384")]
+    particles: Vec<usize>,
+    /// Variants, comma-separated (fp32, fp32qm, fp16qm).
+    #[arg(long, value_delimiter = ',', default_value = "fp32,fp32qm,fp16qm")]
+    variant: Vec<String>,
+    /// Sensors: 1 (front) or 2 (front and rear); comma-separated for both.
+    #[arg(long, value_delimiter = ',', default_value = "2")]
+    sensors: Vec<u8>,
+    /// Filter seeds per sequence.
+    #[arg(long, default_value_t = 6)]
+    seeds: u32,
+    /// Standard sequences: `all` or comma-separated indices 0-5.
+    #[arg(long, default_value = "all")]
+    sequences: String,
+    /// Use only the first SECONDS of each sequence.
+    #[arg(long)]
+    max_seconds: Option<f64>,
+    /// sigma_obs of the beam end-point model, metres.
+    #[arg(long, default_value_t = DEFAULT_SIGMA_OBS)]
+    sigma_obs: f32,
+    /// Beams per sensor (4, 8, 16, ..., 64).
+    #[arg(long, default_value_t = 8)]
+    beams: usize,
+    /// A map_server YAML map (with --sequence-dir) instead of the simulated maze.
+    #[arg(long, requires = "sequence_dir")]
+    map: Option<PathBuf>,
+    /// Directory of sequence files (*.csv) to localize instead of the standard sequences.
+    #[arg(long)]
+    sequence_dir: Option<PathBuf>,
+    /// Write the maze map and the standard sequences into DIR, then exit.
+    #[arg(long)]
+    write_scenario: Option<PathBuf>,
+    /// Write the figures (SVG) into DIR.
+    #[arg(long)]
+    plots: Option<PathBuf>,
+    /// native (the kernels on the host) or emu (the firmware on the emulator).
+    #[arg(long, default_value = "native")]
+    engine: String,
+    /// Print JSON rows.
+    #[arg(long)]
+    json: bool,
+}
+
+/// One configuration's runs.
+struct ConfigResult {
+    particles: usize,
+    variant: Variant,
+    sensors: u8,
+    runs: Vec<RunMetrics>,
+}
+
+fn parse_indices(s: &str) -> Result<Vec<usize>> {
+    if s == "all" {
+        return Ok((0..COUNT).collect());
+    }
+    s.split(',')
+        .map(|x| match x.trim().parse::<usize>() {
+            Ok(i) if i < COUNT => Ok(i),
+            _ => bail!(
+                "--sequences: {x:?} is not `all` or an index 0-{}",
+                COUNT - 1
+            ),
+        })
+        .collect()
+}
+
+pub fn main(a: Args) -> Result<i32> {
+    match a.engine.as_str() {
+        "native" => {}
+        "emu" => {
+            bail!("--engine emu is not available yet (needs the mailbox-driven MCL step firmware)")
+        }
+        e => bail!("--engine {e:?}: expected native or emu"),
+    }
+    let variants: Vec<Variant> = a
+        .variant
+        .iter()
+        .map(|v| {
+            Variant::from_name(v)
+                .ok_or_else(|| anyhow::anyhow!("--variant {v:?}: expected fp32, fp32qm or fp16qm"))
+        })
+        .collect::<Result<_>>()?;
+    if let Some(&s) = a.sensors.iter().find(|&&s| s != 1 && s != 2) {
+        bail!("--sensors {s}: expected 1 or 2");
+    }
+    if let Some(&p) = a.particles.iter().find(|&&p| p == 0 || p > 1 << 20) {
+        bail!("--particles {p}: expected 1 to 1048576");
+    }
+    if kernels::tof::ZoneSelection::middle(a.beams).is_none() {
+        bail!("--beams {}: expected 4, 8, 16, 24, ..., 64", a.beams);
+    }
+    if !(a.sigma_obs > 0.0 && a.sigma_obs.is_finite()) {
+        bail!("--sigma-obs must be positive");
+    }
+    let map = match &a.map {
+        Some(p) => read_map(p)?,
+        None => world(),
+    };
+    let mut seqs: Vec<Sequence> = match &a.sequence_dir {
+        Some(d) => {
+            let mut files: Vec<_> = std::fs::read_dir(d)
+                .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", d.display()))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "csv"))
+                .collect();
+            files.sort();
+            if files.is_empty() {
+                bail!("{}: no *.csv sequence files", d.display());
+            }
+            files
+                .iter()
+                .map(|f| sequence::read(f))
+                .collect::<Result<_>>()?
+        }
+        None => standard_set(&map, &parse_indices(&a.sequences)?),
+    };
+    if let Some(dir) = &a.write_scenario {
+        write_map(&map, dir, "maze")?;
+        for s in &seqs {
+            sequence::write(s, &dir.join(format!("{}.csv", s.name)))?;
+        }
+        eprintln!(
+            "wrote {}/maze.yaml and {} sequences",
+            dir.display(),
+            seqs.len()
+        );
+        return Ok(0);
+    }
+    if let Some(m) = a.max_seconds {
+        seqs = seqs.iter().map(|s| s.truncated(m)).collect();
+    }
+    let params = MclParams {
+        sigma_obs: a.sigma_obs,
+        ..MclParams::default()
+    };
+    let world = World::new(map, params.r_max)?;
+    let mut jobs = vec![];
+    for &p in &a.particles {
+        for &v in &variants {
+            for &s in &a.sensors {
+                for (qi, _) in seqs.iter().enumerate() {
+                    for seed in 0..a.seeds {
+                        jobs.push((p, v, s, qi, seed));
+                    }
+                }
+            }
+        }
+    }
+    // Largest runs first so the pool stays busy at the end.
+    jobs.sort_by_key(|j| std::cmp::Reverse(j.0));
+    let bar = ProgressBar::new(jobs.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs {elapsed}/{eta}").unwrap(),
+    );
+    let start = std::time::Instant::now();
+    let results: Vec<(
+        (usize, Variant, u8, usize, u32),
+        RunMetrics,
+        mclsim::eval::runner::Trace,
+    )> = jobs
+        .par_iter()
+        .map(|&(p, v, s, qi, seed)| {
+            let cfg = RunConfig {
+                particles: p,
+                variant: v,
+                sensors: s,
+                seed: seed + 1,
+                params,
+                beams_per_sensor: a.beams,
+            };
+            let trace = run(&world, &seqs[qi], &cfg);
+            let m = evaluate(&trace.t, &trace.errors(&seqs[qi]));
+            bar.inc(1);
+            ((p, v, s, qi, seed), m, trace)
+        })
+        .collect();
+    bar.finish_and_clear();
+    let elapsed = start.elapsed().as_secs_f64();
+    let mut configs: Vec<ConfigResult> = vec![];
+    for &p in &a.particles {
+        for &v in &variants {
+            for &s in &a.sensors {
+                let runs = results
+                    .iter()
+                    .filter(|r| r.0 .0 == p && r.0 .1 == v && r.0 .2 == s)
+                    .map(|r| r.1.clone())
+                    .collect();
+                configs.push(ConfigResult {
+                    particles: p,
+                    variant: v,
+                    sensors: s,
+                    runs,
+                });
+            }
+        }
+    }
+    let num = |x: f64| if x.is_finite() { json!(x) } else { json!(null) };
+    if a.json {
+        let rows: Vec<_> = configs
+            .iter()
+            .map(|c| {
+                let s = summarize(&c.runs);
+                json!({"particles": c.particles, "variant": c.variant.name(), "sensors": c.sensors,
+                       "runs": s.runs, "success_rate": s.success_rate, "ate_rmse_m": num(s.ate_rmse),
+                       "ate_mean_m": num(s.ate_mean), "convergence_s": num(s.convergence_s)})
+            })
+            .collect();
+        println!("{}", serde_json::to_string_pretty(&rows)?);
+    } else {
+        println!(
+            "global localization: {} sequences x {} seeds, sigma_obs {} m, {} beams/sensor, native kernels ({:.1} s)",
+            seqs.len(), a.seeds, a.sigma_obs, a.beams, elapsed
+        );
+        println!(
+            "particles  variant  sensors  runs  success  ATE_rmse_m  ATE_mean_m  convergence_s"
+        );
+        for c in &configs {
+            let s = summarize(&c.runs);
+            println!(
+                "{:9}  {:7}  {:7}  {:4}  {:6.1}%  {:10.3}  {:10.3}  {:13.1}",
+                c.particles,
+                c.variant.name(),
+                c.sensors,
+                s.runs,
+                100.0 * s.success_rate,
+                s.ate_rmse,
+                s.ate_mean,
+                s.convergence_s
+            );
+        }
+    }
+    if let Some(dir) = &a.plots {
+        std::fs::create_dir_all(dir)?;
+        let rows: Vec<plots::Row> = configs
+            .iter()
+            .map(|c| {
+                let times: Vec<f64> = (0..=60).map(|k| k as f64).collect();
+                plots::Row {
+                    particles: c.particles,
+                    variant: c.variant.name().to_string(),
+                    sensors: c.sensors,
+                    summary: summarize(&c.runs),
+                    curve: times
+                        .iter()
+                        .copied()
+                        .zip(convergence_curve(&c.runs, &times))
+                        .collect(),
+                }
+            })
+            .collect();
+        plots::accuracy_figures(dir, &rows)?;
+        // Fig. 1: the first run of the largest configuration with the most sensors.
+        if let Some(r) = results
+            .iter()
+            .filter(|r| r.0 .3 == 0 && r.0 .4 == 0)
+            .max_by_key(|r| (r.0 .2, r.0 .0))
+        {
+            plots::trajectory_figure(&dir.join("trajectory.svg"), &world.map, &seqs[0], &r.2)?;
+        }
+        eprintln!("wrote figures into {}", dir.display());
+    }
+    Ok(0)
+}

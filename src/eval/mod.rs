@@ -1,0 +1,8 @@
+//! Localization accuracy, measured like the paper (section IV-A/B): the kernels run natively on
+//! simulated or recorded sequences ([`runner`]), the metrics of the paper ([`metrics`]) and the
+//! figures ([`plots`]).
+
+pub mod metrics;
+pub mod plots;
+pub mod runner;
+pub mod scenarios;

@@ -1,0 +1,224 @@
+//! The localization runner: global localization of one sequence with the no_std kernels run
+//! natively through [`kernels::driver::run_step`] (one core; the result is bit-identical for
+//! any core count), for one (particle count, variant, sensors, seed) configuration.
+//!
+//! Initialization is uniform over the free cells of the map (a free cell drawn uniformly, then a
+//! uniform point in it, and a uniform yaw), keyed by particle index with the kernels' RNG at step
+//! 0. Each frame, the update gate (d_xy, d_theta) decides whether the odometry increment since
+//! the last update and the frame's beams (front, and rear with 2 sensors) run one full filter
+//! update at step k; the estimate is the weighted mean pose of the last update, held between
+//! updates.
+
+use crate::scenario::map_io::Map;
+use crate::scenario::sequence::Sequence;
+use kernels::driver::{run_step, DrawSplit, StepInput, StepScratch};
+use kernels::edt::{distance_transform, scratch_len};
+use kernels::fp16::F16;
+use kernels::gate::UpdateGate;
+use kernels::map::{DistanceCell, DistanceMap, OccupancyGrid, FREE};
+use kernels::motion::OdomIncrement;
+use kernels::observation::{to_grid_beams, Beam, GridBeam, ObservationModel};
+use kernels::params::MclParams;
+use kernels::particles::{DoubleBuffer, Particle, ParticleWrite, Pose, Real, SoaBuffers};
+use kernels::partition::block_count;
+use kernels::pose::PoseSums;
+use kernels::rng::{Rng, STREAM_INIT};
+use kernels::tof::{tof_beams, TofConfig, ZoneSelection};
+use kernels::variant::Variant;
+
+/// sigma_obs used by default, metres: 2 cells of 0.05 m (see the `localize` command doc for why).
+pub const DEFAULT_SIGMA_OBS: f32 = 0.1;
+
+/// A map prepared for localization: its distance maps in f32 and u8 and its free cells.
+pub struct World {
+    /// The occupancy map.
+    pub map: Map,
+    dist_f32: Vec<f32>,
+    dist_u8: Vec<u8>,
+    free: Vec<u32>,
+    r_max: f32,
+}
+
+impl World {
+    /// Prepare `map` with truncation distance `r_max`.
+    pub fn new(map: Map, r_max: f32) -> anyhow::Result<World> {
+        let g = map.geometry;
+        let grid = OccupancyGrid::new(g, &map.cells).map_err(|e| anyhow::anyhow!("map: {e:?}"))?;
+        let mut scratch = vec![0u32; scratch_len(&g)];
+        let mut dist_f32 = vec![0f32; DistanceMap::<f32>::storage_len(&g)];
+        distance_transform(&grid, r_max, &mut dist_f32, &mut scratch)
+            .map_err(|e| anyhow::anyhow!("EDT: {e:?}"))?;
+        let mut dist_u8 = vec![0u8; DistanceMap::<u8>::storage_len(&g)];
+        distance_transform(&grid, r_max, &mut dist_u8, &mut scratch)
+            .map_err(|e| anyhow::anyhow!("EDT: {e:?}"))?;
+        let free: Vec<u32> = (0..g.cells() as u32)
+            .filter(|&k| map.cells[k as usize] == FREE)
+            .collect();
+        if free.is_empty() {
+            anyhow::bail!("map has no free cell to start particles in");
+        }
+        Ok(World {
+            map,
+            dist_f32,
+            dist_u8,
+            free,
+            r_max,
+        })
+    }
+}
+
+/// One configuration of a run.
+#[derive(Clone, Copy, Debug)]
+pub struct RunConfig {
+    /// Particles.
+    pub particles: usize,
+    /// Precision variant.
+    pub variant: Variant,
+    /// 1 (front only) or 2 (front and rear).
+    pub sensors: u8,
+    /// Filter seed.
+    pub seed: u32,
+    /// Filter parameters (sigma_obs, r_max, gate, odometry noise).
+    pub params: MclParams,
+    /// Beams per sensor (zone selection, 8 = one middle row).
+    pub beams_per_sensor: usize,
+}
+
+/// Per-frame result of a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trace {
+    /// Frame times, s.
+    pub t: Vec<f64>,
+    /// Estimate per frame (None before the first update).
+    pub estimate: Vec<Option<Pose>>,
+    /// Filter updates run.
+    pub updates: usize,
+}
+
+impl Trace {
+    /// Position and absolute yaw error per frame against the sequence's ground truth.
+    pub fn errors(&self, seq: &Sequence) -> Vec<Option<(f32, f32)>> {
+        self.estimate
+            .iter()
+            .zip(&seq.frames)
+            .map(|(e, f)| match (e, f.truth) {
+                (Some(e), Some(g)) => Some((
+                    (e.x - g.x).hypot(e.y - g.y),
+                    kernels::math::wrap_angle(e.yaw - g.yaw).abs(),
+                )),
+                _ => None,
+            })
+            .collect()
+    }
+}
+
+/// Run global localization of `seq` in `world`.
+pub fn run(world: &World, seq: &Sequence, cfg: &RunConfig) -> Trace {
+    let g = world.map.geometry;
+    match cfg.variant {
+        Variant::Fp32 => {
+            let m = DistanceMap::from_cells(g, world.r_max, &world.dist_f32[..]).expect("map");
+            run_typed::<f32, f32>(world, &m, seq, cfg)
+        }
+        Variant::Fp32Qm => {
+            let m = DistanceMap::from_cells(g, world.r_max, &world.dist_u8[..]).expect("map");
+            run_typed::<f32, u8>(world, &m, seq, cfg)
+        }
+        Variant::Fp16Qm => {
+            let m = DistanceMap::from_cells(g, world.r_max, &world.dist_u8[..]).expect("map");
+            run_typed::<F16, u8>(world, &m, seq, cfg)
+        }
+    }
+}
+
+fn run_typed<E: Real, C: DistanceCell>(
+    world: &World,
+    map: &DistanceMap<'_, C>,
+    seq: &Sequence,
+    cfg: &RunConfig,
+) -> Trace {
+    let n = cfg.particles;
+    let g = world.map.geometry;
+    let mut a: Vec<Vec<E>> = (0..4).map(|_| vec![E::default(); n]).collect();
+    let mut b: Vec<Vec<E>> = (0..4).map(|_| vec![E::default(); n]).collect();
+    let [a0, a1, a2, a3] = &mut a[..] else {
+        unreachable!()
+    };
+    let [b0, b1, b2, b3] = &mut b[..] else {
+        unreachable!()
+    };
+    let mut bufs = SoaBuffers::new([a0, a1, a2, a3], [b0, b1, b2, b3]);
+    let rng = Rng::new(cfg.seed);
+    {
+        let init = rng.step(0);
+        let mut w = bufs.front_window(0, n);
+        for i in 0..n {
+            let gi = i as u32;
+            let k = ((init.uniform(gi, STREAM_INIT) * world.free.len() as f32) as usize)
+                .min(world.free.len() - 1);
+            let cell = world.free[k];
+            let (cx, cy) = g.cell_centre(cell % g.width, cell / g.width);
+            let pose = Pose {
+                x: cx + (init.uniform(gi, STREAM_INIT + 1) - 0.5) * g.resolution,
+                y: cy + (init.uniform(gi, STREAM_INIT + 2) - 0.5) * g.resolution,
+                yaw: kernels::math::wrap_angle(
+                    init.uniform(gi, STREAM_INIT + 3) * core::f32::consts::TAU
+                        - core::f32::consts::PI,
+                ),
+            };
+            w.set(i, Particle { pose, w: 1.0 });
+        }
+    }
+    let model = ObservationModel::new(cfg.params.sigma_obs, map);
+    let tof = TofConfig {
+        zones: ZoneSelection::middle(cfg.beams_per_sensor).expect("beam count"),
+        ..TofConfig::default()
+    };
+    let nb = block_count(n);
+    let mut prefix = vec![0f32; nb + 1];
+    let mut pose_sums = vec![PoseSums::default(); nb];
+    let mut beams = vec![Beam::default(); 128];
+    let mut grid_beams = vec![GridBeam::default(); 128];
+    let mut trace = Trace {
+        t: vec![],
+        estimate: vec![],
+        updates: 0,
+    };
+    let Some(first) = seq.frames.first() else {
+        return trace;
+    };
+    let mut gate = UpdateGate::from_params(first.odom, &cfg.params);
+    let mut estimate = None;
+    for (k, f) in seq.frames.iter().enumerate() {
+        let inc: Option<OdomIncrement> = if k == 0 { None } else { gate.check(f.odom) };
+        if let Some(inc) = inc {
+            let rear = if cfg.sensors >= 2 {
+                f.rear.as_ref()
+            } else {
+                None
+            };
+            let nbeams = tof_beams(f.front.as_ref(), rear, &tof, &mut beams);
+            let ng = to_grid_beams(&beams[..nbeams], map, &mut grid_beams);
+            trace.updates += 1;
+            let input = StepInput {
+                map,
+                model,
+                beams: &grid_beams[..ng],
+                increment: inc,
+                noise: cfg.params.sigma_odom,
+                rng: rng.step(trace.updates as u32),
+            };
+            let mut scratch = StepScratch {
+                prefix: &mut prefix,
+                pose: &mut pose_sums,
+            };
+            let report = run_step(&mut bufs, &input, 1, DrawSplit::BySource, &mut scratch);
+            if report.pose.is_some() {
+                estimate = report.pose;
+            }
+        }
+        trace.t.push(f.t);
+        trace.estimate.push(estimate);
+    }
+    trace
+}

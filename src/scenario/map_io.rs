@@ -1,0 +1,319 @@
+//! Occupancy maps on disk in the ROS `map_server` convention: a PGM image (P5 binary or P2
+//! ASCII, 8-bit) plus a YAML file describing it, so a user can bring a map made with ROS tools.
+//!
+//! In memory a map is a [`Map`]: row-major cells with row 0 at the *bottom* (the kernels' and
+//! ROS's world convention, y up); the PGM stores row 0 at the top, so rows are flipped on read
+//! and write.
+//!
+//! Supported YAML: one `key: value` per line, `#` comments, these keys only:
+//!
+//! | key | meaning |
+//! |---|---|
+//! | `image` | PGM path, relative to the YAML file (required) |
+//! | `resolution` | metres per cell (required) |
+//! | `origin` | `[x, y, yaw]` of the lower-left pixel's outer corner; yaw must be 0 (required) |
+//! | `negate` | 0 or 1 (default 0) |
+//! | `occupied_thresh` | occupancy probability above which a pixel is occupied (default 0.65) |
+//! | `free_thresh` | occupancy probability below which a pixel is free (default 0.196) |
+//! | `mode` | `trinary` only (default) |
+//!
+//! A pixel value v gives the occupancy probability p = (255 - v) / 255 (p = v / 255 with
+//! `negate: 1`), and the cell is occupied if p > occupied_thresh, free if p < free_thresh,
+//! unknown otherwise. Written maps use map_saver's values: 0 occupied, 254 free, 205 unknown.
+//! Every malformed input is an error with one line saying what and where, never a panic.
+
+use anyhow::{anyhow, bail, Context, Result};
+use kernels::map::{GridGeometry, FREE, OCCUPIED, UNKNOWN};
+use std::path::Path;
+
+/// An occupancy grid owned by the host: cells are [`FREE`], [`OCCUPIED`] or [`UNKNOWN`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Map {
+    /// Size, resolution and origin.
+    pub geometry: GridGeometry,
+    /// Row-major cells, row 0 at the bottom (smallest y).
+    pub cells: Vec<u8>,
+}
+
+impl Map {
+    /// A map of `width` x `height` cells all set to `fill`.
+    pub fn filled(width: u32, height: u32, resolution: f32, origin: (f32, f32), fill: u8) -> Self {
+        let geometry = GridGeometry::new(width, height, resolution, origin.0, origin.1)
+            .expect("valid geometry");
+        Map {
+            geometry,
+            cells: vec![fill; geometry.cells()],
+        }
+    }
+    /// The cell at column i, row j.
+    pub fn get(&self, i: u32, j: u32) -> u8 {
+        self.cells[j as usize * self.geometry.width as usize + i as usize]
+    }
+    /// Set the cell at column i, row j.
+    pub fn set(&mut self, i: u32, j: u32, v: u8) {
+        let w = self.geometry.width as usize;
+        self.cells[j as usize * w + i as usize] = v;
+    }
+    /// The cell holding world point (x, y), if inside.
+    pub fn at(&self, x: f32, y: f32) -> Option<u8> {
+        self.geometry.cell_of(x, y).map(|(i, j)| self.get(i, j))
+    }
+    /// Area of the free cells, m^2.
+    pub fn free_area(&self) -> f64 {
+        let r = self.geometry.resolution as f64;
+        self.cells.iter().filter(|&&c| c == FREE).count() as f64 * r * r
+    }
+}
+
+/// Parse an 8-bit PGM (P5 or P2) into (width, height, pixels top row first).
+pub fn parse_pgm(bytes: &[u8]) -> Result<(u32, u32, Vec<u8>)> {
+    let mut pos = 0usize;
+    // Next header token, skipping whitespace and comments.
+    let token = |pos: &mut usize| -> Result<String> {
+        loop {
+            while *pos < bytes.len() && bytes[*pos].is_ascii_whitespace() {
+                *pos += 1;
+            }
+            if *pos < bytes.len() && bytes[*pos] == b'#' {
+                while *pos < bytes.len() && bytes[*pos] != b'\n' {
+                    *pos += 1;
+                }
+                continue;
+            }
+            break;
+        }
+        let start = *pos;
+        while *pos < bytes.len() && !bytes[*pos].is_ascii_whitespace() && bytes[*pos] != b'#' {
+            *pos += 1;
+        }
+        if start == *pos {
+            bail!("PGM: header ends early");
+        }
+        Ok(String::from_utf8_lossy(&bytes[start..*pos]).into_owned())
+    };
+    let magic = token(&mut pos)?;
+    if magic != "P5" && magic != "P2" {
+        bail!("PGM: magic number is {magic:?}, expected P5 or P2");
+    }
+    let num = |what: &str, pos: &mut usize| -> Result<u32> {
+        let t = token(pos)?;
+        t.parse::<u32>()
+            .map_err(|_| anyhow!("PGM: {what} is {t:?}, not a number"))
+    };
+    let width = num("width", &mut pos)?;
+    let height = num("height", &mut pos)?;
+    let maxval = num("maxval", &mut pos)?;
+    if width == 0
+        || height == 0
+        || width > kernels::map::MAX_SIDE
+        || height > kernels::map::MAX_SIDE
+    {
+        bail!("PGM: size {width}x{height} is empty or too large");
+    }
+    if maxval == 0 || maxval > 255 {
+        bail!("PGM: maxval {maxval} not supported (8-bit maps only, 1..=255)");
+    }
+    let n = width as usize * height as usize;
+    let scale = |v: u32| -> u8 { ((v * 255 + maxval / 2) / maxval) as u8 };
+    let pixels = if magic == "P5" {
+        pos += 1; // the single whitespace after maxval
+        let data = bytes.get(pos..pos + n).ok_or_else(|| {
+            anyhow!(
+                "PGM: {} bytes of pixels, expected {n} ({width}x{height})",
+                bytes.len().saturating_sub(pos)
+            )
+        })?;
+        data.iter().map(|&v| scale(v as u32)).collect()
+    } else {
+        let mut px = Vec::with_capacity(n);
+        for k in 0..n {
+            let t = token(&mut pos).map_err(|_| anyhow!("PGM: {k} pixels, expected {n}"))?;
+            let v: u32 = t
+                .parse()
+                .map_err(|_| anyhow!("PGM: pixel {k} is {t:?}, not a number"))?;
+            if v > maxval {
+                bail!("PGM: pixel {k} = {v} exceeds maxval {maxval}");
+            }
+            px.push(scale(v));
+        }
+        px
+    };
+    Ok((width, height, pixels))
+}
+
+/// The map_server settings of a YAML file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapYaml {
+    /// Image path as written.
+    pub image: String,
+    /// Metres per cell.
+    pub resolution: f32,
+    /// (x, y) of the lower-left corner.
+    pub origin: (f32, f32),
+    /// Pixel values inverted.
+    pub negate: bool,
+    /// Occupied above this probability.
+    pub occupied_thresh: f32,
+    /// Free below this probability.
+    pub free_thresh: f32,
+}
+
+fn parse_f32(key: &str, v: &str) -> Result<f32> {
+    let x: f32 = v
+        .trim()
+        .parse()
+        .map_err(|_| anyhow!("YAML: {key} is {v:?}, not a number"))?;
+    if !x.is_finite() {
+        bail!("YAML: {key} is not finite");
+    }
+    Ok(x)
+}
+
+/// Parse the supported subset of map_server YAML (see the module doc).
+pub fn parse_yaml(text: &str) -> Result<MapYaml> {
+    let (mut image, mut resolution, mut origin) = (None, None, None);
+    let (mut negate, mut occ, mut free) = (false, 0.65f32, 0.196f32);
+    for (ln, raw) in text.lines().enumerate() {
+        let line = raw.split('#').next().unwrap_or("").trim();
+        if line.is_empty() || line == "---" {
+            continue;
+        }
+        let (key, value) = line
+            .split_once(':')
+            .ok_or_else(|| anyhow!("YAML line {}: expected `key: value`, got {raw:?}", ln + 1))?;
+        let key = key.trim();
+        let value = value.trim();
+        match key {
+            "image" => image = Some(value.trim_matches(|c| c == '"' || c == '\'').to_string()),
+            "resolution" => resolution = Some(parse_f32(key, value)?),
+            "origin" => {
+                let inner = value
+                    .strip_prefix('[')
+                    .and_then(|v| v.strip_suffix(']'))
+                    .ok_or_else(|| anyhow!("YAML: origin must be [x, y, yaw], got {value:?}"))?;
+                let v: Vec<f32> = inner
+                    .split(',')
+                    .map(|s| parse_f32("origin", s))
+                    .collect::<Result<_>>()?;
+                if v.len() != 3 {
+                    bail!("YAML: origin must have 3 numbers [x, y, yaw], got {}", v.len());
+                }
+                if v[2] != 0.0 {
+                    bail!("YAML: origin yaw {} not supported (rotated maps); use 0", v[2]);
+                }
+                origin = Some((v[0], v[1]));
+            }
+            "negate" => {
+                negate = match value {
+                    "0" | "false" => false,
+                    "1" | "true" => true,
+                    _ => bail!("YAML: negate must be 0 or 1, got {value:?}"),
+                }
+            }
+            "occupied_thresh" => occ = parse_f32(key, value)?,
+            "free_thresh" => free = parse_f32(key, value)?,
+            "mode" => {
+                if value != "trinary" {
+                    bail!("YAML: mode {value:?} not supported (trinary only)");
+                }
+            }
+            _ => bail!(
+                "YAML line {}: unsupported key {key:?} (supported: image, resolution, origin, negate, occupied_thresh, free_thresh, mode)",
+                ln + 1
+            ),
+        }
+    }
+    let image = image.ok_or_else(|| anyhow!("YAML: missing key `image`"))?;
+    let resolution = resolution.ok_or_else(|| anyhow!("YAML: missing key `resolution`"))?;
+    let origin = origin.ok_or_else(|| anyhow!("YAML: missing key `origin`"))?;
+    if resolution <= 0.0 {
+        bail!("YAML: resolution must be positive, got {resolution}");
+    }
+    if !(0.0..=1.0).contains(&free) || !(0.0..=1.0).contains(&occ) || free > occ {
+        bail!("YAML: need 0 <= free_thresh ({free}) <= occupied_thresh ({occ}) <= 1");
+    }
+    Ok(MapYaml {
+        image,
+        resolution,
+        origin,
+        negate,
+        occupied_thresh: occ,
+        free_thresh: free,
+    })
+}
+
+/// Build a map from parsed YAML settings and PGM pixels (top row first).
+pub fn map_from_parts(y: &MapYaml, width: u32, height: u32, pixels: &[u8]) -> Result<Map> {
+    let geometry = GridGeometry::new(width, height, y.resolution, y.origin.0, y.origin.1)
+        .map_err(|e| anyhow!("map geometry: {e:?}"))?;
+    let mut cells = vec![UNKNOWN; geometry.cells()];
+    let w = width as usize;
+    for row in 0..height as usize {
+        let j = height as usize - 1 - row;
+        for i in 0..w {
+            let v = pixels[row * w + i] as f32;
+            let p = if y.negate {
+                v / 255.0
+            } else {
+                (255.0 - v) / 255.0
+            };
+            cells[j * w + i] = if p > y.occupied_thresh {
+                OCCUPIED
+            } else if p < y.free_thresh {
+                FREE
+            } else {
+                UNKNOWN
+            };
+        }
+    }
+    Ok(Map { geometry, cells })
+}
+
+/// Read a map from its YAML file (the PGM path is relative to it).
+pub fn read_map(yaml_path: &Path) -> Result<Map> {
+    let text = std::fs::read_to_string(yaml_path)
+        .with_context(|| format!("cannot read {}", yaml_path.display()))?;
+    let y = parse_yaml(&text).with_context(|| yaml_path.display().to_string())?;
+    let img = yaml_path.parent().unwrap_or(Path::new(".")).join(&y.image);
+    let bytes = std::fs::read(&img).with_context(|| format!("cannot read {}", img.display()))?;
+    let (w, h, px) = parse_pgm(&bytes).with_context(|| img.display().to_string())?;
+    map_from_parts(&y, w, h, &px)
+}
+
+/// The PGM (P5) bytes of a map.
+pub fn pgm_bytes(map: &Map) -> Vec<u8> {
+    let g = map.geometry;
+    let mut out = format!("P5\n# mclsim map\n{} {}\n255\n", g.width, g.height).into_bytes();
+    for row in 0..g.height {
+        let j = g.height - 1 - row;
+        for i in 0..g.width {
+            out.push(match map.get(i, j) {
+                OCCUPIED => 0,
+                FREE => 254,
+                _ => 205,
+            });
+        }
+    }
+    out
+}
+
+/// The YAML text of a map whose image is `image`.
+pub fn yaml_text(map: &Map, image: &str) -> String {
+    let g = map.geometry;
+    format!(
+        "image: {image}\nresolution: {}\norigin: [{}, {}, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n",
+        g.resolution, g.origin_x, g.origin_y
+    )
+}
+
+/// Write `<stem>.pgm` and `<stem>.yaml` into `dir`; returns the YAML path.
+pub fn write_map(map: &Map, dir: &Path, stem: &str) -> Result<std::path::PathBuf> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let pgm = dir.join(format!("{stem}.pgm"));
+    std::fs::write(&pgm, pgm_bytes(map))
+        .with_context(|| format!("cannot write {}", pgm.display()))?;
+    let yaml = dir.join(format!("{stem}.yaml"));
+    std::fs::write(&yaml, yaml_text(map, &format!("{stem}.pgm")))
+        .with_context(|| format!("cannot write {}", yaml.display()))?;
+    Ok(yaml)
+}

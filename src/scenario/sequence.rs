@@ -1,0 +1,320 @@
+//! Sequences: what a flight gives the localization (time, odometry, front and rear ToF frames)
+//! plus ground truth, simulated ([`simulate`]) or imported from a real recording
+//! ([`import_recording`]); and the one on-disk format for both.
+//!
+//! # Format (`mclsim-sequence v1`, CSV)
+//!
+//! ```text
+//! # mclsim-sequence v1
+//! # any further comment lines start with '#'
+//! t_s,gt_x,gt_y,gt_yaw,odom_x,odom_y,odom_yaw,f_d0,...,f_d63,f_s0,...,f_s63,r_d0,...,r_d63,r_s0,...,r_s63
+//! 0.000000,1.2,0.8,0.1,0,0,0,1034,...
+//! ```
+//!
+//! One row per ToF frame (the front and rear sensors are sampled together, 15 Hz). `t_s`:
+//! seconds, increasing. `gt_*`: ground-truth pose in the map frame (m, m, rad), empty if unknown.
+//! `odom_*`: the odometry pose in its own frame (only increments are used). `f_d*`/`r_d*`:
+//! distances in mm of the 64 zones (row-major, row 0 top, column 0 left seen from behind the
+//! sensor); `f_s*`/`r_s*`: VL53L5CX target status (5 and 9 valid, 255 no target). A sensor that
+//! is absent has all 128 of its fields empty.
+
+use super::map_io::Map;
+use super::odometry_model::Odometry;
+use super::recording::{flight_span, load};
+use super::tof_model::{simulate_frame, SimRng, RATE_HZ};
+use anyhow::{anyhow, bail, Context, Result};
+use kernels::particles::Pose;
+use kernels::tof::{TofConfig, TofFrame, ZONES};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The first line of a sequence file.
+pub const MAGIC: &str = "# mclsim-sequence v1";
+/// Vicon lag of the real recordings, ms (fitted by `mclsim fit-sensors`).
+pub const VICON_LAG_MS: f64 = -70.0;
+
+/// One frame of a sequence.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// Time, s.
+    pub t: f64,
+    /// Ground truth, if known.
+    pub truth: Option<Pose>,
+    /// Odometry pose.
+    pub odom: Pose,
+    /// Front sensor frame.
+    pub front: Option<TofFrame>,
+    /// Rear sensor frame.
+    pub rear: Option<TofFrame>,
+}
+
+/// A sequence.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sequence {
+    /// Name (file stem).
+    pub name: String,
+    /// Frames in time order.
+    pub frames: Vec<Frame>,
+}
+
+impl Sequence {
+    /// Duration, s.
+    pub fn duration(&self) -> f64 {
+        match (self.frames.first(), self.frames.last()) {
+            (Some(a), Some(b)) => b.t - a.t,
+            _ => 0.0,
+        }
+    }
+    /// The first `seconds` of the sequence.
+    pub fn truncated(&self, seconds: f64) -> Sequence {
+        let t0 = self.frames.first().map_or(0.0, |f| f.t);
+        Sequence {
+            name: self.name.clone(),
+            frames: self
+                .frames
+                .iter()
+                .filter(|f| f.t - t0 <= seconds)
+                .cloned()
+                .collect(),
+        }
+    }
+}
+
+/// Simulate a flight: ground truth `truth` (one pose per frame, 15 Hz) in `map` at `height`.
+pub fn simulate(
+    name: &str,
+    map: &Map,
+    truth: &[Pose],
+    height: f32,
+    cfg: &TofConfig,
+    seed: u64,
+) -> Sequence {
+    let dt = 1.0 / RATE_HZ;
+    let mut odo = Odometry::new(
+        Pose {
+            x: 0.0,
+            y: 0.0,
+            yaw: 0.0,
+        },
+        seed ^ 0x0D0,
+    );
+    let mut rng = SimRng::new(seed ^ 0x70F);
+    let mut frames = Vec::with_capacity(truth.len());
+    for (k, &p) in truth.iter().enumerate() {
+        let odom = if k == 0 {
+            odo.pose()
+        } else {
+            odo.step(truth[k - 1], p, dt as f32)
+        };
+        frames.push(Frame {
+            t: k as f64 * dt,
+            truth: Some(p),
+            odom,
+            front: Some(simulate_frame(map, p, &cfg.front, height, &mut rng)),
+            rear: Some(simulate_frame(map, p, &cfg.rear, height, &mut rng)),
+        });
+    }
+    Sequence {
+        name: name.to_string(),
+        frames,
+    }
+}
+
+/// The CSV text of a sequence.
+pub fn to_csv(seq: &Sequence) -> String {
+    let mut s = String::new();
+    s.push_str(MAGIC);
+    s.push('\n');
+    s.push_str("t_s,gt_x,gt_y,gt_yaw,odom_x,odom_y,odom_yaw");
+    for p in ["f", "r"] {
+        for k in ["d", "s"] {
+            for z in 0..ZONES {
+                let _ = write!(s, ",{p}_{k}{z}");
+            }
+        }
+    }
+    s.push('\n');
+    for f in &seq.frames {
+        let _ = write!(s, "{:.6}", f.t);
+        match f.truth {
+            Some(p) => {
+                let _ = write!(s, ",{},{},{}", p.x, p.y, p.yaw);
+            }
+            None => s.push_str(",,,"),
+        }
+        let _ = write!(s, ",{},{},{}", f.odom.x, f.odom.y, f.odom.yaw);
+        for fr in [&f.front, &f.rear] {
+            match fr {
+                Some(fr) => {
+                    for d in fr.distance_mm {
+                        let _ = write!(s, ",{d}");
+                    }
+                    for st in fr.status {
+                        let _ = write!(s, ",{st}");
+                    }
+                }
+                None => s.push_str(&",".repeat(2 * ZONES)),
+            }
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// Parse the CSV text of a sequence named `name`.
+pub fn from_csv(name: &str, text: &str) -> Result<Sequence> {
+    let mut lines = text.lines().enumerate();
+    match lines.next() {
+        Some((_, l)) if l.trim() == MAGIC => {}
+        _ => bail!("not a sequence file: the first line must be {MAGIC:?}"),
+    }
+    let ncols = 7 + 4 * ZONES;
+    let mut frames: Vec<Frame> = vec![];
+    let mut header_seen = false;
+    for (ln, line) in lines {
+        let line = line.trim_end();
+        if line.starts_with('#') || line.is_empty() {
+            continue;
+        }
+        if !header_seen {
+            header_seen = true;
+            if line.starts_with("t_s") {
+                continue;
+            }
+        }
+        let f: Vec<&str> = line.split(',').collect();
+        if f.len() != ncols {
+            bail!("line {}: {} fields, expected {ncols}", ln + 1, f.len());
+        }
+        let num = |i: usize| -> Result<f64> {
+            f[i].trim().parse::<f64>().map_err(|_| {
+                anyhow!(
+                    "line {}: field {} is {:?}, not a number",
+                    ln + 1,
+                    i + 1,
+                    f[i]
+                )
+            })
+        };
+        let opt = |i: usize| -> Result<Option<f64>> {
+            if f[i].trim().is_empty() {
+                Ok(None)
+            } else {
+                num(i).map(Some)
+            }
+        };
+        let t = num(0)?;
+        if frames.last().is_some_and(|p| t <= p.t) {
+            bail!("line {}: time {t} does not increase", ln + 1);
+        }
+        let truth = match (opt(1)?, opt(2)?, opt(3)?) {
+            (Some(x), Some(y), Some(yaw)) => Some(Pose {
+                x: x as f32,
+                y: y as f32,
+                yaw: yaw as f32,
+            }),
+            (None, None, None) => None,
+            _ => bail!(
+                "line {}: ground truth must have all three fields or none",
+                ln + 1
+            ),
+        };
+        let odom = Pose {
+            x: num(4)? as f32,
+            y: num(5)? as f32,
+            yaw: num(6)? as f32,
+        };
+        let sensor = |base: usize| -> Result<Option<TofFrame>> {
+            if f[base..base + 2 * ZONES]
+                .iter()
+                .all(|s| s.trim().is_empty())
+            {
+                return Ok(None);
+            }
+            let mut fr = TofFrame::default();
+            for z in 0..ZONES {
+                let d = num(base + z)?;
+                let s = num(base + ZONES + z)?;
+                if !(0.0..=32767.0).contains(&d) || !(0.0..=255.0).contains(&s) {
+                    bail!(
+                        "line {}: zone {z} distance {d} or status {s} out of range",
+                        ln + 1
+                    );
+                }
+                fr.distance_mm[z] = d as i16;
+                fr.status[z] = s as u8;
+            }
+            Ok(Some(fr))
+        };
+        let front = sensor(7)?;
+        let rear = sensor(7 + 2 * ZONES)?;
+        frames.push(Frame {
+            t,
+            truth,
+            odom,
+            front,
+            rear,
+        });
+    }
+    Ok(Sequence {
+        name: name.to_string(),
+        frames,
+    })
+}
+
+/// Read a sequence file.
+pub fn read(path: &Path) -> Result<Sequence> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let name = path.file_stem().unwrap_or_default().to_string_lossy();
+    from_csv(&name, &text).with_context(|| path.display().to_string())
+}
+
+/// Write a sequence file.
+pub fn write(seq: &Sequence, path: &Path) -> Result<()> {
+    std::fs::write(path, to_csv(seq)).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// Import a real recording (layout of `../shared/data/flights`, see [`super::recording`]): the
+/// ToF frames of the flight (Vicon z above 0.2 m) become the front sensor, the state estimate
+/// (x, y, yaw) the odometry, the Vicon pose of the body "Drone" the ground truth (in the Vicon
+/// frame: give a map in that frame to localize in it). There is no rear sensor.
+pub fn import_recording(dir: &Path) -> Result<Sequence> {
+    let rec = load(dir, VICON_LAG_MS)?;
+    let v = rec
+        .body("Drone")
+        .ok_or_else(|| anyhow!("{}: no Vicon body \"Drone\"", dir.display()))?;
+    let (t0, t1) = flight_span(v, 0.2)
+        .ok_or_else(|| anyhow!("{}: no flight (Vicon z never above 0.2 m)", dir.display()))?;
+    let mut frames = vec![];
+    for f in rec.tof.iter().filter(|f| f.t >= t0 && f.t <= t1) {
+        let t = (f.t - t0) * 1e-3;
+        if frames.last().is_some_and(|p: &Frame| t <= p.t) {
+            continue;
+        }
+        frames.push(Frame {
+            t,
+            truth: Some(Pose {
+                x: v.at(f.t, 0) as f32,
+                y: v.at(f.t, 1) as f32,
+                yaw: v.angle_at(f.t, 3) as f32,
+            }),
+            odom: Pose {
+                x: rec.estimate.at(f.t, 0) as f32,
+                y: rec.estimate.at(f.t, 1) as f32,
+                yaw: rec.estimate.angle_at(f.t, 3) as f32,
+            },
+            front: Some(f.frame),
+            rear: None,
+        });
+    }
+    if frames.is_empty() {
+        bail!("{}: no ToF frame during the flight", dir.display());
+    }
+    let name = dir
+        .file_name()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .into_owned();
+    Ok(Sequence { name, frames })
+}
