@@ -35,6 +35,7 @@ pub fn main(a: Args) -> Result<i32> {
             "bias": [tof.bias.0, tof.bias.1],
             "sigma": [tof.sigma.0, tof.sigma.1],
             "outlier_rate": tof.outlier_rate,
+            "outlier_quantiles_m": tof.outlier_quantiles,
             "status": tof.status.iter().map(|(n, f)| json!({"samples": n, "fractions": f})).collect::<Vec<_>>(),
             "odometry": odo.iter().map(|o| json!({
                 "name": o.name, "duration_s": o.duration_s, "path_m": o.path_m,
@@ -50,6 +51,11 @@ pub fn main(a: Args) -> Result<i32> {
     println!("  bias  = {:+.4} {:+.4} d  (m)", tof.bias.0, tof.bias.1);
     println!("  sigma = {:.4} {:+.4} d  (m)", tof.sigma.0, tof.sigma.1);
     println!("  outliers (> 5 sigma) {:.4}", tof.outlier_rate);
+    let q = tof.outlier_quantiles;
+    println!(
+        "  outlier residual quantiles 10/25/50/75/90%: {:+.3} {:+.3} {:+.3} {:+.3} {:+.3} m",
+        q[0], q[1], q[2], q[3], q[4]
+    );
     println!("  range bin   samples  valid  usually  no-target  other");
     for (b, (n, f)) in tof.status.iter().enumerate() {
         println!(

@@ -71,6 +71,9 @@ pub struct Args {
     /// native (the kernels on the host) or emu (the firmware on the emulator).
     #[arg(long, default_value = "native")]
     engine: String,
+    /// Tracking instead of global localization: particles start around the first true pose.
+    #[arg(long)]
+    tracking: bool,
     /// Print JSON rows.
     #[arg(long)]
     json: bool,
@@ -202,9 +205,15 @@ pub fn main(a: Args) -> Result<i32> {
                 seed: seed + 1,
                 params,
                 beams_per_sensor: a.beams,
+                tracking: a.tracking,
             };
             let trace = run(&world, &seqs[qi], &cfg);
             let m = evaluate(&trace.t, &trace.errors(&seqs[qi]));
+            if std::env::var("MCLSIM_DEBUG").is_ok() {
+                let e = trace.errors(&seqs[qi]);
+                let line: String = e.iter().step_by(30).map(|x| match x { Some((p, _)) => format!("{:.1} ", p), None => "- ".into() }).collect();
+                eprintln!("{qi}/{seed} conv {:?} ok {} | {line}", m.convergence_s, m.success);
+            }
             bar.inc(1);
             ((p, v, s, qi, seed), m, trace)
         })

@@ -82,6 +82,9 @@ pub struct RunConfig {
     pub params: MclParams,
     /// Beams per sensor (zone selection, 8 = one middle row).
     pub beams_per_sensor: usize,
+    /// Tracking instead of global localization: start around the first ground-truth pose
+    /// (Gaussian, 0.1 m and 0.1 rad).
+    pub tracking: bool,
 }
 
 /// Per-frame result of a run.
@@ -149,7 +152,11 @@ fn run_typed<E: Real, C: DistanceCell>(
     };
     let mut bufs = SoaBuffers::new([a0, a1, a2, a3], [b0, b1, b2, b3]);
     let rng = Rng::new(cfg.seed);
-    {
+    let start = seq.frames.first().and_then(|f| f.truth);
+    if let (true, Some(start)) = (cfg.tracking, start) {
+        let mut w = bufs.front_window(0, n);
+        kernels::init::gaussian(&mut w, 0, &rng.step(0), start, 0.1, 0.1);
+    } else {
         let init = rng.step(0);
         let mut w = bufs.front_window(0, n);
         for i in 0..n {

@@ -9,7 +9,8 @@
 //!    residual of valid zones (status 5 or 9);
 //! 2. residuals (measured - true) of valid zones are binned by true range (0.5 m bins); per bin
 //!    the median is the bias and 1.4826 MAD the robust sigma; lines a + b d are fitted to both
-//!    over the bins, weighted by count; residuals beyond 5 sigma count as outliers;
+//!    over the bins, weighted by count; residuals beyond 5 sigma count as outliers (their rate
+//!    and the quantiles of their residuals are printed);
 //! 3. the status of the central zones is counted per 0.5 m bin: valid (5 or 9), usually valid
 //!    (6 or 10), no target (255), other invalid codes.
 //!
@@ -86,6 +87,8 @@ pub struct TofFit {
     pub sigma: (f64, f64),
     /// Fraction of valid residuals beyond 5 sigma.
     pub outlier_rate: f64,
+    /// Quantiles 10, 25, 50, 75, 90 % of the outliers' residuals (measured - true), m.
+    pub outlier_quantiles: [f64; 5],
     /// Per bin: (samples, valid, usually valid, no target, other invalid) fractions.
     pub status: Vec<(usize, [f64; 4])>,
 }
@@ -175,16 +178,22 @@ pub fn fit_tof(dir: &Path) -> Result<TofFit> {
     let xr = rep(&xs);
     fit.bias = line_fit(&xr, &rep(&bs));
     fit.sigma = line_fit(&xr, &rep(&ss));
-    let (mut out, mut n) = (0usize, 0usize);
+    let mut outliers = vec![];
+    let mut n = 0usize;
     for s in all.iter().filter(|s| is_valid(s.2)) {
         let sig = fit.sigma.0 + fit.sigma.1 * s.0;
         let bias = fit.bias.0 + fit.bias.1 * s.0;
         n += 1;
         if (s.1 - bias).abs() > 5.0 * sig {
-            out += 1;
+            outliers.push(s.1);
         }
     }
-    fit.outlier_rate = out as f64 / n.max(1) as f64;
+    fit.outlier_rate = outliers.len() as f64 / n.max(1) as f64;
+    outliers.sort_by(|a, b| a.total_cmp(b));
+    if !outliers.is_empty() {
+        let q = |f: f64| outliers[((outliers.len() - 1) as f64 * f).round() as usize];
+        fit.outlier_quantiles = [q(0.1), q(0.25), q(0.5), q(0.75), q(0.9)];
+    }
     Ok(fit)
 }
 

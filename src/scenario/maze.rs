@@ -1,8 +1,11 @@
 //! The simulated world: a drone maze like the paper's (Fig. 4: a 4 m x 4 m arena, 16 m^2, with
 //! walls and box obstacles) plus three artificial mazes of 2.25 m x 2.25 m (5.06 m^2 each), for
 //! 31.2 m^2 of structured area in all, as in the paper's extended map. The artificial mazes
-//! repeat corners and box arrangements of the real one, so that a global localization is
-//! ambiguous until the drone has seen enough of its surroundings.
+//! have the same kind of structure as the real one (walls from the sides, boxes near corners,
+//! at other distances), so that a global localization is ambiguous until the drone has seen
+//! enough of its surroundings. (Exact copies of rooms of the real maze make the filter, which
+//! has no recovery step, lock into the copy in most runs; a real maze with walls placed like a
+//! pinwheel is ambiguous up to rotations: both were tried and rejected.)
 //!
 //! Everything outside the four mazes is [`UNKNOWN`] (no particle starts there); inside, cells
 //! are [`FREE`] except the walls and boxes, rasterized at 0.05 m per cell (a cell is occupied if
@@ -27,29 +30,32 @@ struct Maze {
     obstacles: &'static [(f32, f32, f32, f32)],
 }
 
-/// The real maze: walls that make corridors and rooms, and two boxes.
+/// The real maze: four walls of different lengths from the four sides (no rotational
+/// symmetry), three boxes and a pillar.
 const REAL: &[(f32, f32, f32, f32)] = &[
-    (1.2, 0.0, 1.3, 1.5),   // wall up from the south side
-    (2.4, 1.2, 4.0, 1.3),   // wall in from the east side
-    (0.0, 2.7, 1.4, 2.8),   // wall in from the west side
-    (2.1, 2.5, 2.2, 4.0),   // wall down from the north side
-    (2.8, 2.4, 3.3, 2.9),   // box 0.5 x 0.5
-    (0.5, 1.7, 0.9, 2.2),   // box 0.4 x 0.5
-    (3.0, 0.35, 3.35, 0.6), // small box near the south-east corner
+    (1.3, 0.0, 1.4, 1.6),   // wall up from the south side
+    (2.6, 1.1, 4.0, 1.2),   // wall in from the east side
+    (0.0, 2.9, 0.9, 3.0),   // wall in from the west side
+    (2.3, 2.9, 2.4, 4.0),   // wall down from the north side
+    (2.9, 2.2, 3.5, 2.6),   // box 0.6 x 0.4
+    (0.5, 1.9, 0.9, 2.3),   // box 0.4 x 0.4
+    (3.3, 0.3, 3.6, 0.6),   // box 0.3 x 0.3 near the south-east corner
+    (1.8, 2.3, 2.0, 2.5),   // pillar 0.2 x 0.2
 ];
-/// Artificial maze A: the real maze's south-west room (wall up from the south, box beside it).
+/// Artificial maze A: a wall up from the south and a box, like the real south-west room but
+/// with other distances.
 const ART_A: &[(f32, f32, f32, f32)] = &[
-    (1.2, 0.0, 1.3, 1.5),
-    (0.5, 1.7, 0.9, 2.2),
-    (1.6, 1.5, 2.25, 1.6),
+    (1.0, 0.0, 1.1, 1.1),
+    (0.35, 1.5, 0.75, 1.9),
+    (1.5, 1.6, 2.25, 1.7),
 ];
-/// Artificial maze B: the real maze's north-east quarter (wall down from the north, a box).
-const ART_B: &[(f32, f32, f32, f32)] = &[(0.6, 1.0, 0.7, 2.25), (1.25, 0.9, 1.75, 1.4)];
-/// Artificial maze C: a wall in from the east and a small box, like the real south-east.
+/// Artificial maze B: a wall down from the north and a box.
+const ART_B: &[(f32, f32, f32, f32)] = &[(0.7, 1.3, 0.8, 2.25), (1.35, 0.4, 1.85, 0.7)];
+/// Artificial maze C: a wall in from the east, a small box and a wall from the west.
 const ART_C: &[(f32, f32, f32, f32)] = &[
-    (0.9, 1.2, 2.25, 1.3),
-    (1.5, 0.35, 1.85, 0.6),
-    (0.0, 1.8, 0.8, 1.9),
+    (1.15, 0.9, 2.25, 1.0),
+    (1.6, 0.25, 1.9, 0.55),
+    (0.0, 1.6, 0.5, 1.7),
 ];
 
 const MAZES: [Maze; 4] = [
@@ -96,7 +102,8 @@ fn fill(map: &mut Map, r: (f32, f32, f32, f32), v: u8) {
 /// The world map: 10.5 m x 5.75 m at 0.05 m, origin (0, 0).
 pub fn world() -> Map {
     let mut map = Map::filled(210, 115, RESOLUTION, (0.0, 0.0), UNKNOWN);
-    for m in &MAZES {
+    let only_real = std::env::var("MCLSIM_REAL_ONLY").is_ok();
+    for m in MAZES.iter().take(if only_real { 1 } else { 4 }) {
         let (x0, y0) = m.at;
         let (x1, y1) = (x0 + m.size.0, y0 + m.size.1);
         // Outline walls straddle the outline by half a thickness each side.
