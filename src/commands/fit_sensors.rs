@@ -36,6 +36,9 @@ pub fn main(a: Args) -> Result<i32> {
             "sigma": [tof.sigma.0, tof.sigma.1],
             "outlier_rate": tof.outlier_rate,
             "outlier_quantiles_m": tof.outlier_quantiles,
+            "gross_rate": tof.gross_rate,
+            "moderate_rate": tof.moderate_rate,
+            "moderate_max_m": tof.moderate_max,
             "status": tof.status.iter().map(|(n, f)| json!({"samples": n, "fractions": f})).collect::<Vec<_>>(),
             "odometry": odo.iter().map(|o| json!({
                 "name": o.name, "duration_s": o.duration_s, "path_m": o.path_m,
@@ -47,6 +50,16 @@ pub fn main(a: Args) -> Result<i32> {
         return Ok(0);
     }
     println!("ToF range model (central zones of A*, status 5/9):");
+    let valid: usize = tof
+        .status
+        .iter()
+        .map(|(n, f)| (*n as f64 * f[0]).round() as usize)
+        .sum();
+    println!(
+        "  zone samples         {} ({} valid)",
+        tof.status.iter().map(|s| s.0).sum::<usize>(),
+        valid
+    );
     println!("  vicon lag            {:.0} ms", tof.lag_ms);
     println!("  bias  = {:+.4} {:+.4} d  (m)", tof.bias.0, tof.bias.1);
     println!("  sigma = {:.4} {:+.4} d  (m)", tof.sigma.0, tof.sigma.1);
@@ -55,6 +68,10 @@ pub fn main(a: Args) -> Result<i32> {
     println!(
         "  outlier residual quantiles 10/25/50/75/90%: {:+.3} {:+.3} {:+.3} {:+.3} {:+.3} m",
         q[0], q[1], q[2], q[3], q[4]
+    );
+    println!(
+        "  gross (> 1 m, other target) {:.4}; moderate (5 sigma..1 m) {:.4}, largest {:.3} m",
+        tof.gross_rate, tof.moderate_rate, tof.moderate_max
     );
     println!("  range bin   samples  valid  usually  no-target  other");
     for (b, (n, f)) in tof.status.iter().enumerate() {

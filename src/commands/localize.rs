@@ -24,7 +24,7 @@ use mclsim::eval::plots;
 use mclsim::eval::runner::{run, RunConfig, World, DEFAULT_SIGMA_OBS};
 use mclsim::eval::scenarios::{standard_set, COUNT};
 use mclsim::scenario::map_io::{read_map, write_map};
-use mclsim::scenario::maze::world;
+use mclsim::scenario::maze::{real_only, world};
 use mclsim::scenario::sequence::{self, Sequence};
 use rayon::prelude::*;
 use serde_json::json;
@@ -56,6 +56,10 @@ pub struct Args {
     /// Beams per sensor (4, 8, 16, ..., 64).
     #[arg(long, default_value_t = 8)]
     beams: usize,
+    /// The simulated world: `maze` (the real maze and three artificial ones, 31.2 m^2) or
+    /// `real` (the real maze only, 16 m^2).
+    #[arg(long, default_value = "maze")]
+    world: String,
     /// A map_server YAML map (with --sequence-dir) instead of the simulated maze.
     #[arg(long, requires = "sequence_dir")]
     map: Option<PathBuf>,
@@ -132,7 +136,11 @@ pub fn main(a: Args) -> Result<i32> {
     }
     let map = match &a.map {
         Some(p) => read_map(p)?,
-        None => world(),
+        None => match a.world.as_str() {
+            "maze" => world(),
+            "real" => real_only(),
+            w => bail!("--world {w:?}: expected maze or real"),
+        },
     };
     let mut seqs: Vec<Sequence> = match &a.sequence_dir {
         Some(d) => {
@@ -209,11 +217,6 @@ pub fn main(a: Args) -> Result<i32> {
             };
             let trace = run(&world, &seqs[qi], &cfg);
             let m = evaluate(&trace.t, &trace.errors(&seqs[qi]));
-            if std::env::var("MCLSIM_DEBUG").is_ok() {
-                let e = trace.errors(&seqs[qi]);
-                let line: String = e.iter().step_by(30).map(|x| match x { Some((p, _)) => format!("{:.1} ", p), None => "- ".into() }).collect();
-                eprintln!("{qi}/{seed} conv {:?} ok {} | {line}", m.convergence_s, m.success);
-            }
             bar.inc(1);
             ((p, v, s, qi, seed), m, trace)
         })

@@ -26,8 +26,9 @@ use kernels::rng::{Rng, STREAM_INIT};
 use kernels::tof::{tof_beams, TofConfig, ZoneSelection};
 use kernels::variant::Variant;
 
-/// sigma_obs used by default, metres: 2 cells of 0.05 m (see the `localize` command doc for why).
-pub const DEFAULT_SIGMA_OBS: f32 = 0.1;
+/// sigma_obs used by default, metres: the best of a sweep on the standard sequences with
+/// 8 beams per sensor (see the `localize` command doc and the README).
+pub const DEFAULT_SIGMA_OBS: f32 = 0.35;
 
 /// A map prepared for localization: its distance maps in f32 and u8 and its free cells.
 pub struct World {

@@ -10,7 +10,12 @@
 //! 2. residuals (measured - true) of valid zones are binned by true range (0.5 m bins); per bin
 //!    the median is the bias and 1.4826 MAD the robust sigma; lines a + b d are fitted to both
 //!    over the bins, weighted by count; residuals beyond 5 sigma count as outliers (their rate
-//!    and the quantiles of their residuals are printed);
+//!    and the quantiles of their residuals are printed). Outliers beyond 1 m ("gross") are
+//!    another target than the panel: in these recordings they all come from two moments, the
+//!    drone 0.45 m from the panel reading 3.8 m (seeing past the finite panel) and the start
+//!    3.4 m away reading 0.27 m (something near the drone): the scene, not the sensor, which
+//!    the simulator models by ray casting. Only the moderate ones (5 sigma to 1 m) are sensor
+//!    outliers;
 //! 3. the status of the central zones is counted per 0.5 m bin: valid (5 or 9), usually valid
 //!    (6 or 10), no target (255), other invalid codes.
 //!
@@ -32,6 +37,8 @@ pub const CENTRAL: [usize; 4] = [27, 28, 35, 36];
 pub const BIN: f64 = 0.5;
 /// Number of range bins (0 to 4 m).
 pub const BINS: usize = 8;
+/// Residuals larger than this (m) are another target than the panel, not sensor noise.
+pub const GROSS: f64 = 1.0;
 
 fn median(v: &mut [f64]) -> f64 {
     if v.is_empty() {
@@ -89,6 +96,12 @@ pub struct TofFit {
     pub outlier_rate: f64,
     /// Quantiles 10, 25, 50, 75, 90 % of the outliers' residuals (measured - true), m.
     pub outlier_quantiles: [f64; 5],
+    /// Fraction of valid zones off by more than [`GROSS`] (another target than the panel).
+    pub gross_rate: f64,
+    /// Fraction of valid zones beyond 5 sigma but within [`GROSS`]: the sensor's own outliers.
+    pub moderate_rate: f64,
+    /// Largest |residual - bias| of the moderate outliers, m.
+    pub moderate_max: f64,
     /// Per bin: (samples, valid, usually valid, no target, other invalid) fractions.
     pub status: Vec<(usize, [f64; 4])>,
 }
@@ -189,6 +202,18 @@ pub fn fit_tof(dir: &Path) -> Result<TofFit> {
         }
     }
     fit.outlier_rate = outliers.len() as f64 / n.max(1) as f64;
+    let mut moderate = 0usize;
+    for s in all.iter().filter(|s| is_valid(s.2)) {
+        let r = (s.1 - (fit.bias.0 + fit.bias.1 * s.0)).abs();
+        if r > 5.0 * (fit.sigma.0 + fit.sigma.1 * s.0) && r <= GROSS {
+            moderate += 1;
+            fit.moderate_max = fit.moderate_max.max(r);
+        } else if r > GROSS {
+            fit.gross_rate += 1.0;
+        }
+    }
+    fit.gross_rate /= n.max(1) as f64;
+    fit.moderate_rate = moderate as f64 / n.max(1) as f64;
     outliers.sort_by(|a, b| a.total_cmp(b));
     if !outliers.is_empty() {
         let q = |f: f64| outliers[((outliers.len() - 1) as f64 * f).round() as usize];

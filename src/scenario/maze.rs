@@ -33,14 +33,14 @@ struct Maze {
 /// The real maze: four walls of different lengths from the four sides (no rotational
 /// symmetry), three boxes and a pillar.
 const REAL: &[(f32, f32, f32, f32)] = &[
-    (1.3, 0.0, 1.4, 1.6),   // wall up from the south side
-    (2.6, 1.1, 4.0, 1.2),   // wall in from the east side
-    (0.0, 2.9, 0.9, 3.0),   // wall in from the west side
-    (2.3, 2.9, 2.4, 4.0),   // wall down from the north side
-    (2.9, 2.2, 3.5, 2.6),   // box 0.6 x 0.4
-    (0.5, 1.9, 0.9, 2.3),   // box 0.4 x 0.4
-    (3.3, 0.3, 3.6, 0.6),   // box 0.3 x 0.3 near the south-east corner
-    (1.8, 2.3, 2.0, 2.5),   // pillar 0.2 x 0.2
+    (1.3, 0.0, 1.4, 1.6), // wall up from the south side
+    (2.6, 1.1, 4.0, 1.2), // wall in from the east side
+    (0.0, 2.9, 0.9, 3.0), // wall in from the west side
+    (2.3, 2.9, 2.4, 4.0), // wall down from the north side
+    (2.9, 2.2, 3.5, 2.6), // box 0.6 x 0.4
+    (0.5, 1.9, 0.9, 2.3), // box 0.4 x 0.4
+    (3.3, 0.3, 3.6, 0.6), // box 0.3 x 0.3 near the south-east corner
+    (1.8, 2.3, 2.0, 2.5), // pillar 0.2 x 0.2
 ];
 /// Artificial maze A: a wall up from the south and a box, like the real south-west room but
 /// with other distances.
@@ -99,11 +99,19 @@ fn fill(map: &mut Map, r: (f32, f32, f32, f32), v: u8) {
     }
 }
 
-/// The world map: 10.5 m x 5.75 m at 0.05 m, origin (0, 0).
+/// The world map: 10.5 m x 5.75 m at 0.05 m, origin (0, 0), with the four mazes.
 pub fn world() -> Map {
+    build(4)
+}
+
+/// The same map with the real maze only (16 m^2, the artificial mazes left unknown).
+pub fn real_only() -> Map {
+    build(1)
+}
+
+fn build(mazes: usize) -> Map {
     let mut map = Map::filled(210, 115, RESOLUTION, (0.0, 0.0), UNKNOWN);
-    let only_real = std::env::var("MCLSIM_REAL_ONLY").is_ok();
-    for m in MAZES.iter().take(if only_real { 1 } else { 4 }) {
+    for m in MAZES.iter().take(mazes) {
         let (x0, y0) = m.at;
         let (x1, y1) = (x0 + m.size.0, y0 + m.size.1);
         // Outline walls straddle the outline by half a thickness each side.

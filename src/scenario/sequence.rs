@@ -135,7 +135,7 @@ pub fn to_csv(seq: &Sequence) -> String {
     }
     s.push('\n');
     for f in &seq.frames {
-        let _ = write!(s, "{:.6}", f.t);
+        let _ = write!(s, "{}", f.t);
         match f.truth {
             Some(p) => {
                 let _ = write!(s, ",{},{},{}", p.x, p.y, p.yaw);

@@ -5,11 +5,15 @@
 //!
 //! The fitted model (`mclsim fit-sensors ../shared/data/flights`, method in [`super::fit`]:
 //! four central zones of the approach recordings A0-A3 against the Vicon range to the panel,
-//! 4,104 zone samples in flight, Vicon lag -70 ms):
+//! 4,104 zone samples in flight, 2,799 of them valid, Vicon lag -70 ms):
 //!
 //! - range of a valid zone: `true + bias(d) + sigma(d) n`, n standard normal, with
 //!   bias(d) = -0.0123 - 0.0017 d and sigma(d) = 0.0105 + 0.0047 d metres (d = true range);
-//! - outliers: 1.21% of valid zones are beyond 5 sigma; they are drawn uniform in [0.02, 4] m;
+//! - outliers: 1.21% of valid zones are beyond 5 sigma, but 0.93% are off by more than 1 m and
+//!   come from two moments of the recordings where the zones saw another target than the panel
+//!   (past the finite panel from 0.45 m, something 0.27 m from the drone at the start): that is
+//!   the scene, which the ray caster models. The sensor's own outliers are the remaining 0.29%,
+//!   all long, by at most 0.132 m: drawn as `true + bias + U(0, 0.132)`;
 //! - status per true range (0.5 m bins, [`STATUS_FRACTIONS`]): valid (5), usually valid (6),
 //!   no target (255, distance 0), other invalid (code 4); beyond 4 m always no target.
 //!
@@ -30,7 +34,9 @@ pub const BIAS: (f32, f32) = (-0.0123, -0.0017);
 /// sigma(d) = SIGMA.0 + SIGMA.1 d, metres.
 pub const SIGMA: (f32, f32) = (0.0105, 0.0047);
 /// Fraction of valid zones replaced by an outlier.
-pub const OUTLIER_RATE: f32 = 0.0121;
+pub const OUTLIER_RATE: f32 = 0.0029;
+/// Largest excess range of an outlier, metres.
+pub const OUTLIER_MAX: f32 = 0.132;
 /// Width of the status bins, metres.
 pub const STATUS_BIN: f32 = 0.5;
 /// Per 0.5 m bin of true range (0-0.5, ..., 3.5-4.0 m): fractions of status valid (5), usually
@@ -99,7 +105,7 @@ pub fn measure(truth: Option<f32>, rng: &mut SimRng) -> (i16, u8) {
         4
     };
     let r = if (rng.uniform() as f32) < OUTLIER_RATE {
-        0.02 + (MAX_RANGE - 0.02) * rng.uniform() as f32
+        d + BIAS.0 + BIAS.1 * d + OUTLIER_MAX * rng.uniform() as f32
     } else {
         d + BIAS.0 + BIAS.1 * d + (SIGMA.0 + SIGMA.1 * d) * rng.normal() as f32
     };
