@@ -5,11 +5,15 @@
 //! over successful runs) and mean time to convergence.
 //!
 //! sigma_obs: the paper's "sigma_obs = 2.0" has no unit. Read as metres the likelihood is nearly
-//! flat (16 beams at r_max = 1.5 m from any wall keep e^-4.5 of a perfect particle's weight), so
-//! global localization in the 31.2 m^2 map converges slowly or not at all; read as cells (the
-//! distance transform of the lineage's code is in cells), 2 cells = 0.1 m. On the standard
-//! sequences 0.1 m converges and tracks (see the README table); 2.0 m rarely converges. The
-//! default is therefore 0.1 m, and `--sigma-obs` sets any value.
+//! flat (8 beams per sensor at r_max = 1.5 m from any wall keep e^-4.5 of a perfect particle's
+//! weight): on the standard sequences no run converges (0% success) and tracking from the true
+//! pose drifts away, because the odometry noise (0.1 m per update) spreads the particles faster
+//! than so weak a likelihood pulls them back. Read as cells (the EDT of the lineage's code is in
+//! cells), 2 cells = 0.1 m: tracking is good, but the likelihood is so sharp that the first
+//! updates collapse the particles onto the best early match, often in an artificial maze (42%
+//! success with 4,096 particles). In between, 0.35 to 0.4 m is best with 8 beams per sensor
+//! (78%), 0.6 m with 16 beams per sensor (92%); the default is 0.35 m (`--sigma-obs` sets any
+//! value). The sweep is in the README.
 //!
 //! By default the six standard simulated sequences run in the maze map; `--map` with
 //! `--sequence-dir` localizes recorded or user sequences (format: `scenario::sequence`) in a
