@@ -21,17 +21,20 @@ enum Command {
     /// Run a bare-metal RV32IMAFC(+Zfh, CORE-V) ELF program on the emulated cluster.
     Run(commands::run::Args),
     /// Global localization accuracy on simulated flights (success rate, ATE, convergence time).
-    Localize(commands::localize::Args),
+    Localize(Box<commands::localize::Args>),
     /// Fit the simulated ToF and odometry models on real recordings and print the numbers.
     FitSensors(commands::fit_sensors::Args),
+    /// Convert a real flight recording into a sequence file.
+    ImportRecording(commands::import_recording::Args),
 }
 
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(a) => commands::run::main(a),
-        Command::Localize(a) => commands::localize::main(a),
+        Command::Localize(a) => commands::localize::main(*a),
         Command::FitSensors(a) => commands::fit_sensors::main(a),
+        Command::ImportRecording(a) => commands::import_recording::main(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

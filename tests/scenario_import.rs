@@ -52,7 +52,7 @@ fn sequences_round_trip_and_reject_bad_rows() {
         .to_string()
         .contains("not a sequence file"));
     let mut lines: Vec<&str> = text.lines().collect();
-    let short = lines[2].rsplitn(2, ',').nth(1).unwrap().to_string();
+    let short = lines[2].rsplit_once(',').unwrap().0.to_string();
     lines[2] = &short;
     let e = from_csv("x", &lines.join("\n")).unwrap_err().to_string();
     assert!(e.contains("line 3") && e.contains("fields"), "{e}");

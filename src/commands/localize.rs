@@ -87,6 +87,13 @@ pub struct Args {
     json: bool,
 }
 
+/// (particles, variant, sensors, sequence index, seed), the run's metrics and its trace.
+type RunResult = (
+    (usize, Variant, u8, usize, u32),
+    RunMetrics,
+    mclsim::eval::runner::Trace,
+);
+
 /// One configuration's runs.
 struct ConfigResult {
     particles: usize,
@@ -203,11 +210,7 @@ pub fn main(a: Args) -> Result<i32> {
         ProgressStyle::with_template("{bar:40} {pos}/{len} runs {elapsed}/{eta}").unwrap(),
     );
     let start = std::time::Instant::now();
-    let results: Vec<(
-        (usize, Variant, u8, usize, u32),
-        RunMetrics,
-        mclsim::eval::runner::Trace,
-    )> = jobs
+    let results: Vec<RunResult> = jobs
         .par_iter()
         .map(|&(p, v, s, qi, seed)| {
             let cfg = RunConfig {

@@ -144,7 +144,6 @@ pub fn fit_tof(dir: &Path) -> Result<TofFit> {
         ..Default::default()
     };
     let (mut xs, mut bs, mut ss, mut ws) = (vec![], vec![], vec![], vec![]);
-    let mut per_bin_sigma = [f64::NAN; BINS];
     for b in 0..BINS {
         let lo = b as f64 * BIN;
         let in_bin: Vec<_> = all.iter().filter(|s| s.0 >= lo && s.0 < lo + BIN).collect();
@@ -174,7 +173,6 @@ pub fn fit_tof(dir: &Path) -> Result<TofFit> {
         let med = median(&mut res.clone());
         let mut dev: Vec<f64> = res.iter().map(|r| (r - med).abs()).collect();
         let sigma = 1.4826 * median(&mut dev);
-        per_bin_sigma[b] = sigma;
         xs.push(lo + BIN / 2.0);
         bs.push(med);
         ss.push(sigma);

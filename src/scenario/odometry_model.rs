@@ -78,3 +78,48 @@ impl Odometry {
         self.pose
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn drift_follows_the_fitted_numbers() {
+        // 200 flights of 20 s straight ahead at 0.3 m/s, 15 Hz.
+        let dt = 1.0 / 15.0;
+        let (mut scale, mut lat, mut yaw) = (vec![], vec![], vec![]);
+        for seed in 0..200u64 {
+            let mut o = Odometry::new(Pose::default(), seed);
+            let mut prev = Pose::default();
+            for k in 1..=300 {
+                let cur = Pose {
+                    x: 0.3 * dt * k as f32,
+                    y: 0.0,
+                    yaw: 0.0,
+                };
+                o.step(prev, cur, dt);
+                prev = cur;
+            }
+            let p = o.pose();
+            scale.push((p.x / prev.x - 1.0).abs());
+            lat.push(p.y);
+            yaw.push(p.yaw);
+        }
+        let mean = |v: &[f32]| v.iter().sum::<f32>() / v.len() as f32;
+        let rms = |v: &[f32]| (v.iter().map(|x| x * x).sum::<f32>() / v.len() as f32).sqrt();
+        assert!(
+            (mean(&scale) - SCALE_ERROR).abs() < 0.01,
+            "{}",
+            mean(&scale)
+        );
+        // Yaw after 20 s: drift rate * 20 plus a random walk of SIGMA_YAW * sqrt(20).
+        let want = ((YAW_RATE * 20.0).powi(2) + SIGMA_YAW * SIGMA_YAW * 20.0).sqrt();
+        assert!(
+            (rms(&yaw) / want - 1.0).abs() < 0.2,
+            "{} vs {want}",
+            rms(&yaw)
+        );
+        // Lateral error: the position walk plus the heading drift carried along the path.
+        assert!(rms(&lat) > SIGMA_POS * 20f32.sqrt() * 0.8, "{}", rms(&lat));
+    }
+}

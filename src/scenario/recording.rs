@@ -109,7 +109,7 @@ fn nums(line: &str, file: &str, ln: usize) -> Result<Vec<f64>> {
 /// Parse `state_ToF.csv`: frames of 65 lines (`timestamp,0,0`, then 64 zones).
 pub fn parse_tof(text: &str) -> Result<Vec<StampedFrame>> {
     let lines: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
-    if lines.len() % (ZONES + 1) != 0 {
+    if !lines.len().is_multiple_of(ZONES + 1) {
         bail!(
             "state_ToF.csv: {} lines, not a multiple of 65 (header + 64 zones per frame)",
             lines.len()
