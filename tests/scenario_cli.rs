@@ -105,3 +105,32 @@ fn short_localize_prints_json_rows() {
     assert_eq!(row["particles"], 256);
     assert_eq!(row["runs"], 1);
 }
+
+#[test]
+fn written_scenario_localizes_like_the_in_memory_one() {
+    let dir = std::env::temp_dir().join(format!("mclsim-scen-{}", std::process::id()));
+    let d = dir.display().to_string();
+    let (code, _, err) = mclsim(&["localize", "--write-scenario", &d, "--sequences", "0"]);
+    assert_eq!(code, 0, "{err}");
+    let common = [
+        "--particles",
+        "256",
+        "--variant",
+        "fp32qm",
+        "--seeds",
+        "1",
+        "--max-seconds",
+        "8",
+        "--json",
+    ];
+    let yaml = dir.join("maze.yaml").display().to_string();
+    let mut from_disk = vec!["localize", "--map", &yaml, "--sequence-dir", &d];
+    from_disk.extend(common);
+    let mut in_memory = vec!["localize", "--sequences", "0"];
+    in_memory.extend(common);
+    let (c1, a, e1) = mclsim(&from_disk);
+    let (c2, b, e2) = mclsim(&in_memory);
+    assert_eq!((c1, c2), (0, 0), "{e1} {e2}");
+    assert_eq!(a, b);
+    std::fs::remove_dir_all(&dir).ok();
+}
