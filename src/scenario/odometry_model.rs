@@ -24,8 +24,9 @@
 //! | R0 | +0.450 | 0.0270 | +0.0014 | 0.0060 |
 //! | **median** | **0.080** | **0.0286** | **0.0017** | **0.0071** |
 //!
-//! (A0's estimate jumps during the flight; R0 barely translates, so its path-length ratio is
-//! dominated by hovering jitter: the medians keep both out of the model.)
+//! (A0 is the outlier of the five: 1.9 m off at landing, its yaw error walking 0.62 rad/sqrt(s);
+//! R0 barely translates, so its path-length ratio is dominated by hovering jitter. The medians
+//! keep both from dominating the model; the sign of each drift is drawn per flight.)
 
 use super::tof_model::SimRng;
 use kernels::motion::OdomIncrement;
