@@ -22,6 +22,12 @@ enum Command {
     Run(commands::run::Args),
     /// The paper's Table I on the emulated cluster: ns per particle per MCL step, 1 and 8 cores.
     Profile(commands::profile::Args),
+    /// Global localization accuracy on simulated flights (success rate, ATE, convergence time).
+    Localize(Box<commands::localize::Args>),
+    /// Fit the simulated ToF and odometry models on real recordings and print the numbers.
+    FitSensors(commands::fit_sensors::Args),
+    /// Convert a real flight recording into a sequence file.
+    ImportRecording(commands::import_recording::Args),
 }
 
 fn main() {
@@ -29,6 +35,9 @@ fn main() {
     let result = match cli.command {
         Command::Run(a) => commands::run::main(a),
         Command::Profile(a) => commands::profile::main(a),
+        Command::Localize(a) => commands::localize::main(*a),
+        Command::FitSensors(a) => commands::fit_sensors::main(a),
+        Command::ImportRecording(a) => commands::import_recording::main(a),
     };
     match result {
         Ok(code) => std::process::exit(code),
