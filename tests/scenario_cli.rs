@@ -37,8 +37,8 @@ fn bad_input_is_one_error_line() {
             "bytes of pixels",
         ),
         (
-            vec!["localize".into(), "--engine".into(), "emu".into()],
-            "not available yet",
+            vec!["localize".into(), "--engine".into(), "gpu".into()],
+            "expected native or emu",
         ),
         (
             vec!["localize".into(), "--variant".into(), "fp64".into()],

@@ -118,13 +118,11 @@ fn parse_indices(s: &str) -> Result<Vec<usize>> {
 }
 
 pub fn main(a: Args) -> Result<i32> {
-    match a.engine.as_str() {
-        "native" => {}
-        "emu" => {
-            bail!("--engine emu is not available yet (needs the mailbox-driven MCL step firmware)")
-        }
+    let emu = match a.engine.as_str() {
+        "native" => false,
+        "emu" => true,
         e => bail!("--engine {e:?}: expected native or emu"),
-    }
+    };
     let variants: Vec<Variant> = a
         .variant
         .iter()
@@ -191,6 +189,9 @@ pub fn main(a: Args) -> Result<i32> {
         ..MclParams::default()
     };
     let world = World::new(map, params.r_max)?;
+    if emu {
+        return emu_check(&a, &world, &seqs, &variants, params);
+    }
     let mut jobs = vec![];
     for &p in &a.particles {
         for &v in &variants {
@@ -312,6 +313,51 @@ pub fn main(a: Args) -> Result<i32> {
             plots::trajectory_figure(&dir.join("trajectory.svg"), &world.map, &seqs[0], &r.2)?;
         }
         eprintln!("wrote figures into {}", dir.display());
+    }
+    Ok(0)
+}
+
+/// `--engine emu`: the first selected sequence (its first `--max-seconds`, 10 s by default) with
+/// the first particle count, every variant and sensor count, on the emulated cluster (8 workers),
+/// checked bit for bit against the native run.
+fn emu_check(
+    a: &Args,
+    world: &World,
+    seqs: &[Sequence],
+    variants: &[Variant],
+    params: MclParams,
+) -> Result<i32> {
+    let seq = seqs.first().ok_or_else(|| anyhow::anyhow!("no sequence"))?;
+    let seq = if a.max_seconds.is_none() {
+        seq.truncated(10.0)
+    } else {
+        seq.clone()
+    };
+    let particles = a.particles[0];
+    for &v in variants {
+        for &s in &a.sensors {
+            let cfg = RunConfig {
+                particles,
+                variant: v,
+                sensors: s,
+                seed: 1,
+                params,
+                beams_per_sensor: a.beams,
+                tracking: a.tracking,
+            };
+            let r = mclsim::eval::emu_check::check(world, &seq, &cfg)
+                .map_err(|e| anyhow::anyhow!("{} {s} sensor(s): {e}", v.name()))?;
+            println!(
+                "{} {} sensor(s) {} particles, {} updates of {} ({:.1} s): emulated = native bit for bit ({} cluster cycles)",
+                v.name(),
+                s,
+                r.particles,
+                r.updates,
+                seq.name,
+                seq.duration(),
+                r.cycles
+            );
+        }
     }
     Ok(0)
 }

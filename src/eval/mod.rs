@@ -2,6 +2,7 @@
 //! simulated or recorded sequences ([`runner`]), the metrics of the paper ([`metrics`]) and the
 //! figures ([`plots`]).
 
+pub mod emu_check;
 pub mod metrics;
 pub mod plots;
 pub mod runner;

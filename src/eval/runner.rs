@@ -116,6 +116,68 @@ impl Trace {
     }
 }
 
+/// The initial particles of a run: uniform over the free cells of the map (or, tracking, around
+/// the first ground-truth pose), keyed by particle index with the kernels' RNG at step 0.
+pub fn initial_particles(world: &World, seq: &Sequence, cfg: &RunConfig) -> Vec<Particle> {
+    let n = cfg.particles;
+    let g = world.map.geometry;
+    let rng = Rng::new(cfg.seed);
+    let mut x = vec![0f32; n];
+    let (mut y, mut t, mut wt) = (x.clone(), x.clone(), x.clone());
+    let mut w = kernels::particles::SoaMut::new(&mut x, &mut y, &mut t, &mut wt);
+    let start = seq.frames.first().and_then(|f| f.truth);
+    if let (true, Some(start)) = (cfg.tracking, start) {
+        kernels::init::gaussian(&mut w, 0, &rng.step(0), start, 0.1, 0.1);
+    } else {
+        let init = rng.step(0);
+        for i in 0..n {
+            let gi = i as u32;
+            let k = ((init.uniform(gi, STREAM_INIT) * world.free.len() as f32) as usize)
+                .min(world.free.len() - 1);
+            let cell = world.free[k];
+            let (cx, cy) = g.cell_centre(cell % g.width, cell / g.width);
+            let pose = Pose {
+                x: cx + (init.uniform(gi, STREAM_INIT + 1) - 0.5) * g.resolution,
+                y: cy + (init.uniform(gi, STREAM_INIT + 2) - 0.5) * g.resolution,
+                yaw: kernels::math::wrap_angle(
+                    init.uniform(gi, STREAM_INIT + 3) * core::f32::consts::TAU
+                        - core::f32::consts::PI,
+                ),
+            };
+            w.set(i, Particle { pose, w: 1.0 });
+        }
+    }
+    use kernels::particles::ParticleRead;
+    (0..n).map(|i| w.get(i)).collect()
+}
+
+/// The filter updates of a run: the gated odometry increments and each update's beams (front,
+/// and rear with 2 sensors), in metres in the drone frame.
+pub fn updates(seq: &Sequence, cfg: &RunConfig) -> Vec<(OdomIncrement, Vec<Beam>)> {
+    let tof = TofConfig {
+        zones: ZoneSelection::middle(cfg.beams_per_sensor).expect("beam count"),
+        ..TofConfig::default()
+    };
+    let mut beams = vec![Beam::default(); 128];
+    let Some(first) = seq.frames.first() else {
+        return Vec::new();
+    };
+    let mut gate = UpdateGate::from_params(first.odom, &cfg.params);
+    let mut out = Vec::new();
+    for f in seq.frames.iter().skip(1) {
+        if let Some(inc) = gate.check(f.odom) {
+            let rear = if cfg.sensors >= 2 {
+                f.rear.as_ref()
+            } else {
+                None
+            };
+            let nb = tof_beams(f.front.as_ref(), rear, &tof, &mut beams);
+            out.push((inc, beams[..nb].to_vec()));
+        }
+    }
+    out
+}
+
 /// Run global localization of `seq` in `world`.
 pub fn run(world: &World, seq: &Sequence, cfg: &RunConfig) -> Trace {
     let g = world.map.geometry;
@@ -142,7 +204,6 @@ fn run_typed<E: Real, C: DistanceCell>(
     cfg: &RunConfig,
 ) -> Trace {
     let n = cfg.particles;
-    let g = world.map.geometry;
     let mut a: Vec<Vec<E>> = (0..4).map(|_| vec![E::default(); n]).collect();
     let mut b: Vec<Vec<E>> = (0..4).map(|_| vec![E::default(); n]).collect();
     let [a0, a1, a2, a3] = &mut a[..] else {
@@ -153,28 +214,10 @@ fn run_typed<E: Real, C: DistanceCell>(
     };
     let mut bufs = SoaBuffers::new([a0, a1, a2, a3], [b0, b1, b2, b3]);
     let rng = Rng::new(cfg.seed);
-    let start = seq.frames.first().and_then(|f| f.truth);
-    if let (true, Some(start)) = (cfg.tracking, start) {
+    {
         let mut w = bufs.front_window(0, n);
-        kernels::init::gaussian(&mut w, 0, &rng.step(0), start, 0.1, 0.1);
-    } else {
-        let init = rng.step(0);
-        let mut w = bufs.front_window(0, n);
-        for i in 0..n {
-            let gi = i as u32;
-            let k = ((init.uniform(gi, STREAM_INIT) * world.free.len() as f32) as usize)
-                .min(world.free.len() - 1);
-            let cell = world.free[k];
-            let (cx, cy) = g.cell_centre(cell % g.width, cell / g.width);
-            let pose = Pose {
-                x: cx + (init.uniform(gi, STREAM_INIT + 1) - 0.5) * g.resolution,
-                y: cy + (init.uniform(gi, STREAM_INIT + 2) - 0.5) * g.resolution,
-                yaw: kernels::math::wrap_angle(
-                    init.uniform(gi, STREAM_INIT + 3) * core::f32::consts::TAU
-                        - core::f32::consts::PI,
-                ),
-            };
-            w.set(i, Particle { pose, w: 1.0 });
+        for (i, p) in initial_particles(world, seq, cfg).into_iter().enumerate() {
+            w.set(i, p);
         }
     }
     let model = ObservationModel::new(cfg.params.sigma_obs, map);
