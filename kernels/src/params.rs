@@ -10,6 +10,12 @@
 //! 2 cells = 0.1 m, four hundred times sharper in the exponent (factor e^112 per beam at
 //! r_max, so most weights underflow to the floor of [`crate::math::exp`], and to zero in f16).
 //! Pass `sigma_obs = 0.1` to test that reading; the kernels do not care.
+//!
+//! The decision, from the likelihood's behaviour on the simulated flights (`mclsim localize`,
+//! README: a sweep of sigma_obs from 0.1 to 2.0 m): read in metres, 2.0 is so flat that nothing
+//! converges; read in cells (0.1 m) it locks onto the first good match. Localization therefore
+//! uses 0.35 m by default (`DEFAULT_SIGMA_OBS` of the host runner). These defaults keep the
+//! paper's 2.0, which `mclsim profile` uses: the cycle counts do not depend on the value.
 
 use crate::motion::MotionNoise;
 
