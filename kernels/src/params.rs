@@ -15,7 +15,8 @@
 //! README: a sweep of sigma_obs from 0.1 to 2.0 m): read in metres, 2.0 is so flat that nothing
 //! converges; read in cells (0.1 m) it locks onto the first good match. Localization therefore
 //! uses 0.35 m by default (`DEFAULT_SIGMA_OBS` of the host runner). These defaults keep the
-//! paper's 2.0, which `mclsim profile` uses: the cycle counts do not depend on the value.
+//! paper's 2.0, which `mclsim profile` uses (its cycles depend on the value only through the
+//! data-dependent paths, such as a degenerate resampling plan).
 
 use crate::motion::MotionNoise;
 
