@@ -301,6 +301,21 @@ impl Bus {
 
     /// Fetch the instruction at `addr`: 16 bits, or 32 when its low bits say so.
     pub fn fetch(&self, addr: u32) -> Result<u32, Fault> {
+        // Fast path: an aligned halfword in RAM.
+        if addr & 1 == 0 {
+            if let Some((i, off)) = self.locate(addr) {
+                if let Kind::Ram(m) = &self.regions[i].kind {
+                    if off + 4 <= m.len() {
+                        let lo = read_le(m, off, 2);
+                        return Ok(if lo & 3 == 3 {
+                            lo | read_le(m, off + 2, 2) << 16
+                        } else {
+                            lo
+                        });
+                    }
+                }
+            }
+        }
         let lo = self.read_ram(addr, 2)?;
         if lo & 3 != 3 {
             return Ok(lo);
