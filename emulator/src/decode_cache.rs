@@ -53,9 +53,21 @@ impl DecodeCache {
     /// [`DecodeCache::at`], the run loop can step to the next slot without a lookup.
     #[inline(always)]
     pub fn position(&mut self, pc: u32, bus: &mut Bus) -> Result<(usize, usize), Exception> {
-        self.get(pc, bus)?;
+        let slot = ((pc >> 1) as usize) & (SLOTS - 1);
         let p = self.index[(pc >> PAGE_SHIFT) as usize] as usize;
-        Ok((p, ((pc >> 1) as usize) & (SLOTS - 1)))
+        if self.pages[p][slot].len != 0 {
+            return Ok((p, slot));
+        }
+        self.fill(pc, bus)?;
+        Ok((self.index[(pc >> PAGE_SHIFT) as usize] as usize, slot))
+    }
+
+    /// The position of `target` if it lies on the page of the position `(page, _)` of `pc`
+    /// (a jump within a page needs no index lookup).
+    #[inline(always)]
+    pub fn same_page(pc: u32, page: usize, target: u32) -> Option<(usize, usize)> {
+        (target >> PAGE_SHIFT == pc >> PAGE_SHIFT)
+            .then_some((page, ((target >> 1) as usize) & (SLOTS - 1)))
     }
 
     /// The slot at a position from [`DecodeCache::position`] (empty if it was invalidated).

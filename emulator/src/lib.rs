@@ -15,6 +15,7 @@ pub mod loader;
 pub mod machine;
 pub mod memory;
 pub mod outcome;
+pub mod scheduler;
 pub mod timing;
 pub mod trace;
 

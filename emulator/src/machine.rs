@@ -28,6 +28,7 @@ use crate::isa::{self, Class, Exception, Next};
 use crate::loader::{LoadError, Program};
 use crate::memory::{Bus, Stop};
 use crate::outcome::{CoreStats, Exit, Outcome};
+use crate::scheduler;
 use crate::timing::{ClusterTiming, Executed, Issued};
 use crate::trace::Tracer;
 
@@ -81,6 +82,9 @@ pub struct Machine {
     /// Register (scoreboard numbering, 0 = none) that receives the value of the load a core
     /// sleeps in, when it wakes.
     pending: Vec<u8>,
+    /// Per core, where the fast timed loop left it: (pc, decode-cache position), so a core
+    /// switch needs no decode-cache lookup.
+    cursor: Vec<Option<(u32, usize, usize)>>,
 }
 
 /// What one instruction step ended with.
@@ -110,6 +114,7 @@ impl Machine {
             dma_turn: false,
             rescan: false,
             pending: vec![0; cores as usize],
+            cursor: vec![None; cores as usize],
         })
     }
 
@@ -227,6 +232,7 @@ impl Machine {
                             }
                         },
                     };
+                    let pc = h.pc;
                     let inst = cache.at(p, s);
                     if matches!(inst.class, Class::System | Class::Div) {
                         exit = Exit::Slow;
@@ -243,7 +249,7 @@ impl Machine {
                         }
                         Next::Jump(t) => {
                             h.pc = t;
-                            pos = None;
+                            pos = DecodeCache::same_page(pc, p, t);
                         }
                         Next::Trap(e) => {
                             exit = Exit::Trap(e);
@@ -289,25 +295,14 @@ impl Machine {
         let n = self.harts.len();
         loop {
             // Pick the awake core with the lowest clock (ties: rotating order), and the lowest
-            // clock among the others. This scan runs at every core switch.
-            let (mut best_t, mut best_c, mut second) = (u64::MAX, usize::MAX, u64::MAX);
-            {
-                let clock = &self.timing.as_ref().expect("timing mode").clock[..n];
-                let asleep = &self.asleep[..n];
-                let mut c = self.rr;
-                for _ in 0..n {
-                    let t = if asleep[c] { u64::MAX } else { clock[c] };
-                    if t < best_t {
-                        second = best_t;
-                        best_t = t;
-                        best_c = c;
-                    } else if t < second {
-                        second = t;
-                    }
-                    c = if c + 1 == n { 0 } else { c + 1 };
-                }
-            }
-            let best = (best_c != usize::MAX).then_some((best_t, 0usize, best_c));
+            // clock among the others.
+            let choice = scheduler::pick(
+                &self.timing.as_ref().expect("timing mode").clock[..n],
+                &self.asleep[..n],
+                self.rr,
+            );
+            let mut second = choice.map_or(u64::MAX, |ch| ch.second);
+            let best = choice.map(|ch| (ch.clock, 0usize, ch.core));
             if let Some(tb) = self.bus.dma.next_beat() {
                 // On a tie the DMA and the cores take turns (round-robin at the banks).
                 let dma_first = match best {
@@ -391,7 +386,10 @@ impl Machine {
                 bus.core = c as u32;
                 let mut exit = Exit::Done;
                 let mut first = true;
-                let mut pos: Option<(usize, usize)> = None;
+                let mut pos = match self.cursor[c] {
+                    Some((pc, p, s)) if pc == h.pc => Some((p, s)),
+                    _ => None,
+                };
                 loop {
                     let now = timing.clock[c];
                     let pc = h.pc;
@@ -417,6 +415,7 @@ impl Machine {
                         && (now >= limit.saturating_add(RUN_AHEAD)
                             || timing.touches_shared(c, pc, inst))
                     {
+                        self.cursor[c] = Some((pc, p, s));
                         break;
                     }
                     first = false;
@@ -436,7 +435,7 @@ impl Machine {
                         }
                         Next::Jump(t) => {
                             h.pc = t;
-                            pos = None;
+                            pos = DecodeCache::same_page(pc, p, t);
                             true
                         }
                         Next::Trap(e) => {
@@ -454,7 +453,10 @@ impl Machine {
                         taken,
                         misaligned_target: taken
                             && h.pc & 2 != 0
-                            && bus.fetch(h.pc).is_ok_and(|w| w & 3 == 3),
+                            && match pos {
+                                Some((p, s)) if cache.at(p, s).len != 0 => cache.at(p, s).len == 4,
+                                _ => bus.fetch(h.pc).is_ok_and(|w| w & 3 == 3),
+                            },
                         access: Some(bus.last_access),
                         divisor,
                     };
@@ -474,26 +476,16 @@ impl Machine {
                         return (c, Step::Ran);
                     }
                     let n = self.harts.len();
-                    let (mut best_t, mut best_c, mut second) = (u64::MAX, usize::MAX, u64::MAX);
                     let clock = &self.timing.as_ref().expect("timing mode").clock[..n];
-                    let mut k = self.rr;
-                    for _ in 0..n {
-                        let t = if self.asleep[k] { u64::MAX } else { clock[k] };
-                        if t < best_t {
-                            second = best_t;
-                            best_t = t;
-                            best_c = k;
-                        } else if t < second {
-                            second = t;
-                        }
-                        k = if k + 1 == n { 0 } else { k + 1 };
-                    }
-                    if best_c == usize::MAX || best_t > self.max_cycles {
+                    let Some(ch) = scheduler::pick(clock, &self.asleep[..n], self.rr) else {
+                        return (c, Step::Ran);
+                    };
+                    if ch.clock > self.max_cycles {
                         return (c, Step::Ran);
                     }
-                    self.rr = if best_c + 1 == n { 0 } else { best_c + 1 };
-                    c = best_c;
-                    limit = second.min(self.max_cycles.saturating_add(1));
+                    self.rr = if ch.core + 1 == n { 0 } else { ch.core + 1 };
+                    c = ch.core;
+                    limit = ch.second.min(self.max_cycles.saturating_add(1));
                     continue;
                 }
                 Exit::Slow => self.step_timed(c, &mut None),

@@ -1,0 +1,123 @@
+//! The timing-mode scheduler's choice: which core runs next and until when.
+//!
+//! The awake core with the lowest local clock runs; among cores at the same clock the first in
+//! rotating order from the round-robin position wins (the rotation plays the round-robin arbiters
+//! of the shared resources). The chosen core may run until its clock reaches the lowest clock of
+//! the other awake cores.
+//!
+//! The choice runs at every core switch — with cores in lockstep on SPMD code, every few
+//! instructions — so it is a branch-free scan: each core becomes one key `(clock, rank)` packed
+//! in a `u64` (rank = position in the rotation, an asleep core's clock is pushed past every
+//! awake one), and one pass keeps the smallest and second-smallest key.
+
+/// Set in a key's clock for an asleep core (clocks stay far below it: 2^58 cycles).
+const ASLEEP: u64 = 1 << 58;
+/// Bits of the rank in a key (up to 16 cores).
+const RANK_BITS: u32 = 4;
+
+/// The scheduler's choice.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Choice {
+    /// Core to run.
+    pub core: usize,
+    /// Its clock.
+    pub clock: u64,
+    /// Lowest clock among the other awake cores (`u64::MAX` if none).
+    pub second: u64,
+}
+
+/// Pick the next core among `clock.len()` cores (at most 16) from round-robin position `rr`;
+/// `None` if every core is asleep.
+#[inline(always)]
+pub fn pick(clock: &[u64], asleep: &[bool], rr: usize) -> Option<Choice> {
+    let n = clock.len();
+    debug_assert!(n <= 1 << RANK_BITS && asleep.len() == n && rr < n.max(1));
+    let (mut lo, mut hi) = (u64::MAX, u64::MAX);
+    for (k, (&t, &a)) in clock.iter().zip(asleep).enumerate() {
+        let rank = if k >= rr { k - rr } else { k + n - rr };
+        let key = ((t.min(ASLEEP - 1) | (a as u64 * ASLEEP)) << RANK_BITS) | rank as u64;
+        hi = hi.min(lo.max(key));
+        lo = lo.min(key);
+    }
+    let asleep_key = |key: u64| key == u64::MAX || key >> RANK_BITS >= ASLEEP;
+    if asleep_key(lo) {
+        return None;
+    }
+    let rank = (lo & ((1 << RANK_BITS) - 1)) as usize;
+    Some(Choice {
+        core: if rr + rank >= n {
+            rr + rank - n
+        } else {
+            rr + rank
+        },
+        clock: lo >> RANK_BITS,
+        second: if asleep_key(hi) {
+            u64::MAX
+        } else {
+            hi >> RANK_BITS
+        },
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The rule written plainly: lowest clock, ties to the first in rotating order from `rr`.
+    fn reference(clock: &[u64], asleep: &[bool], rr: usize) -> Option<Choice> {
+        let n = clock.len();
+        let order: Vec<usize> = (0..n).map(|i| (rr + i) % n).collect();
+        let best = order
+            .iter()
+            .copied()
+            .filter(|&k| !asleep[k])
+            .min_by_key(|&k| clock[k])?;
+        let second = order
+            .iter()
+            .copied()
+            .filter(|&k| !asleep[k] && k != best)
+            .map(|k| clock[k])
+            .min()
+            .unwrap_or(u64::MAX);
+        Some(Choice {
+            core: best,
+            clock: clock[best],
+            second,
+        })
+    }
+
+    #[test]
+    fn agrees_with_the_plain_rule() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        for _ in 0..20_000 {
+            let n = 1 + (next() % 9) as usize;
+            // Few distinct clocks, so ties are common.
+            let clock: Vec<u64> = (0..n).map(|_| 1000 + next() % 4).collect();
+            let asleep: Vec<bool> = (0..n).map(|_| next() % 4 == 0).collect();
+            let rr = (next() % n as u64) as usize;
+            assert_eq!(
+                pick(&clock, &asleep, rr),
+                reference(&clock, &asleep, rr),
+                "{clock:?} {asleep:?} {rr}"
+            );
+        }
+    }
+
+    #[test]
+    fn ties_rotate_and_all_asleep_is_none() {
+        let clock = [5, 5, 5];
+        assert_eq!(pick(&clock, &[false; 3], 0).unwrap().core, 0);
+        assert_eq!(pick(&clock, &[false; 3], 1).unwrap().core, 1);
+        assert_eq!(pick(&clock, &[false; 3], 2).unwrap().core, 2);
+        assert_eq!(pick(&clock, &[true, false, false], 0).unwrap().core, 1);
+        assert_eq!(pick(&clock, &[true; 3], 1), None);
+        let one = pick(&[7], &[false], 0).unwrap();
+        assert_eq!((one.core, one.second), (0, u64::MAX));
+    }
+}
