@@ -7,7 +7,8 @@
 //! has no recovery step, lock into the copy in most runs; a real maze with walls placed like a
 //! pinwheel is ambiguous up to rotations: both were tried and rejected.)
 //!
-//! Everything outside the four mazes is [`UNKNOWN`] (no particle starts there); inside, cells
+//! Everything outside the four mazes is [`UNKNOWN`] (no particle starts there, and the distance
+//! map gives it r_max: a beam ending there is explained by no obstacle, `kernels::edt`); inside, cells
 //! are [`FREE`] except the walls and boxes, rasterized at 0.05 m per cell (a cell is occupied if
 //! its centre lies in a wall rectangle). Walls are 0.1 m thick. Flights stay in the real maze
 //! ([`FLIGHT_AREA`]), like the paper's, which were flown inside the Vicon volume.
