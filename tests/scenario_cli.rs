@@ -56,6 +56,14 @@ fn bad_input_is_one_error_line() {
             vec!["localize".into(), "--beams".into(), "7".into()],
             "--beams",
         ),
+        (
+            vec!["localize".into(), "--anneal".into(), "0.5,3".into()],
+            "--anneal",
+        ),
+        (
+            vec!["localize".into(), "--anneal".into(), "3".into()],
+            "--anneal",
+        ),
         (vec!["fit-sensors".into(), "/nonexistent".into()], "error"),
     ];
     for (args, want) in cases {

@@ -14,6 +14,7 @@ use core::slice::{from_raw_parts, from_raw_parts_mut};
 use kernels::map::{DistanceMap, MapError};
 use kernels::motion::MotionNoise;
 use kernels::observation::{to_grid_beams, GridBeam, ObservationModel};
+use kernels::params::Anneal;
 use kernels::resampling::Plan;
 use kernels::rng::Rng;
 use kernels::variant::{Fp16Qm, Fp32, Fp32Qm, Variant, VariantTypes};
@@ -128,7 +129,10 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
     // SAFETY: the plan sized these buffers in the arenas; nothing else uses them.
     let cells = unsafe { from_raw_parts(map_addr as *const V::Cell, shape.geometry.cells() + 1) };
     let map = DistanceMap::from_cells(shape.geometry, shape.r_max, cells)?;
-    let model = ObservationModel::new(cfg.sigma_obs, &map);
+    let anneal = Anneal {
+        factor: cfg.anneal_factor,
+        updates: cfg.anneal_updates,
+    };
     let noise = MotionNoise {
         sigma_forward: cfg.sigma_forward,
         sigma_lateral: cfg.sigma_lateral,
@@ -185,7 +189,10 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
             map: map_addr,
             geometry: shape.geometry,
             r_max: shape.r_max,
-            model,
+            model: ObservationModel::new(
+                anneal.sigma(cfg.sigma_obs, cfg.first_step.wrapping_add(s)),
+                &map,
+            ),
             beams: grid,
             beam_stride: layout.beam_stride,
             n_beams: input.beams,

@@ -34,13 +34,15 @@
 //! | 0x68 | `origin_x` | f32 | host | world x of the outer corner of cell (0, 0) |
 //! | 0x6C | `origin_y` | f32 | host | world y of that corner |
 //! | 0x70 | `layout` | u32 | host | [`ParticleLayout`]: 0 structure of arrays, 1 array of structures (the host's default, measured faster) |
-//! | 0x74 | `status` | u32 | firmware | [`crate::status`]; [`crate::status::NOT_STARTED`] in the image |
-//! | 0x78 | `error_detail` | u32 | firmware | which field, map error or update, by status |
-//! | 0x7C | `error_needed` | u32 | firmware | bytes needed (placement refused) |
-//! | 0x80 | `error_available` | u32 | firmware | bytes available (placement refused) |
-//! | 0x84 | `steps_done` | u32 | firmware | updates completed |
-//! | 0x88 | `final_particles` | u32 | firmware | address of the final particle set (in the configured layout) |
-//! | 0x8C | `final_stride` | u32 | firmware | SoA: bytes from one of its arrays (x, y, yaw, w) to the next; AoS: bytes per record |
+//! | 0x74 | `anneal_factor` | f32 | host | sigma_obs factor at the first update (>= 1; 1 = fixed sigma, the paper) |
+//! | 0x78 | `anneal_updates` | u32 | host | updates over which the factor returns to 1 (`kernels::params::Anneal`) |
+//! | 0x7C | `status` | u32 | firmware | [`crate::status`]; [`crate::status::NOT_STARTED`] in the image |
+//! | 0x80 | `error_detail` | u32 | firmware | which field, map error or update, by status |
+//! | 0x84 | `error_needed` | u32 | firmware | bytes needed (placement refused) |
+//! | 0x88 | `error_available` | u32 | firmware | bytes available (placement refused) |
+//! | 0x8C | `steps_done` | u32 | firmware | updates completed |
+//! | 0x90 | `final_particles` | u32 | firmware | address of the final particle set (in the configured layout) |
+//! | 0x94 | `final_stride` | u32 | firmware | SoA: bytes from one of its arrays (x, y, yaw, w) to the next; AoS: bytes per record |
 //!
 //! The inputs (initial particles, distance map, per-update odometry and beams) and the per-update
 //! outputs live in the L2 arena at the offsets of [`crate::plan::Layout`]; see
@@ -80,7 +82,7 @@ word_record! {
 }
 
 word_record! {
-    /// Run configuration, 0x18..0x74: written by the host before the run.
+    /// Run configuration, 0x18..0x7C: written by the host before the run.
     pub struct Config {
         /// Interface version the host speaks; 0 = not configured.
         pub host_version: u32,
@@ -128,11 +130,15 @@ word_record! {
         pub origin_y: f32,
         /// [`ParticleLayout`] code.
         pub layout: u32,
+        /// sigma_obs factor at the first update.
+        pub anneal_factor: f32,
+        /// Updates over which the factor returns to 1.
+        pub anneal_updates: u32,
     }
 }
 
 word_record! {
-    /// Outputs, 0x74..0x90: written by the firmware.
+    /// Outputs, 0x7C..0x98: written by the firmware.
     pub struct Output {
         /// [`crate::status`] code.
         pub status: u32,
@@ -159,7 +165,7 @@ pub struct Mailbox {
     pub header: Header,
     /// 0x18: configuration (host).
     pub config: Config,
-    /// 0x74: outputs (firmware).
+    /// 0x7C: outputs (firmware).
     pub output: Output,
 }
 
@@ -340,11 +346,12 @@ mod tests {
         assert_eq!(o(offset_of!(Config, map_width)), 0x5C);
         assert_eq!(o(offset_of!(Config, origin_y)), 0x6C);
         assert_eq!(o(offset_of!(Config, layout)), 0x70);
-        assert_eq!(offset_of!(Mailbox, output), 0x74);
+        assert_eq!(o(offset_of!(Config, anneal_updates)), 0x78);
+        assert_eq!(offset_of!(Mailbox, output), 0x7C);
         let out = |f: usize| Mailbox::OUTPUT_OFFSET + f;
-        assert_eq!(out(offset_of!(Output, error_available)), 0x80);
-        assert_eq!(out(offset_of!(Output, final_stride)), 0x8C);
-        assert_eq!(Mailbox::BYTES, 0x90);
+        assert_eq!(out(offset_of!(Output, error_available)), 0x88);
+        assert_eq!(out(offset_of!(Output, final_stride)), 0x94);
+        assert_eq!(Mailbox::BYTES, 0x98);
     }
 
     #[test]

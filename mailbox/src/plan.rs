@@ -129,6 +129,9 @@ impl Shape {
         if !(c.sigma_obs > 0.0 && c.sigma_obs.is_finite()) {
             return bad(Field::SigmaObs);
         }
+        if !(c.anneal_factor >= 1.0 && c.anneal_factor.is_finite()) {
+            return bad(Field::Anneal);
+        }
         let geometry = GridGeometry::new(
             c.map_width,
             c.map_height,
@@ -422,6 +425,8 @@ mod tests {
             origin_x: 0.0,
             origin_y: 0.0,
             layout: 0,
+            anneal_factor: 1.0,
+            anneal_updates: 0,
         }
     }
 
@@ -521,6 +526,14 @@ mod tests {
             Shape::from_config(&bad),
             Err(PlanError::Config(Field::Chunk))
         );
+        for f in [0.5, f32::NAN, f32::INFINITY] {
+            bad = c;
+            bad.anneal_factor = f;
+            assert_eq!(
+                Shape::from_config(&bad),
+                Err(PlanError::Config(Field::Anneal))
+            );
+        }
         bad = c;
         bad.resolution = 0.0;
         assert_eq!(

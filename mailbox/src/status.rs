@@ -65,10 +65,12 @@ pub enum Field {
     SigmaObs = 10,
     /// `layout` is not a [`crate::ParticleLayout`] code.
     Layout = 11,
+    /// `anneal_factor` is below 1 or not finite.
+    Anneal = 12,
 }
 
 impl Field {
-    const ALL: [Field; 11] = [
+    const ALL: [Field; 12] = [
         Field::Particles,
         Field::Cores,
         Field::Variant,
@@ -80,6 +82,7 @@ impl Field {
         Field::Noise,
         Field::SigmaObs,
         Field::Layout,
+        Field::Anneal,
     ];
     /// The code in `error_detail`.
     pub fn code(self) -> u32 {
@@ -103,6 +106,7 @@ impl Field {
             Field::Noise => "sigma_forward/sigma_lateral/sigma_rotation",
             Field::SigmaObs => "sigma_obs",
             Field::Layout => "layout",
+            Field::Anneal => "anneal_factor",
         }
     }
 }

@@ -6,14 +6,15 @@
 //!
 //! sigma_obs: the paper's "sigma_obs = 2.0" has no unit. Read as metres the likelihood is nearly
 //! flat (8 beams per sensor at r_max = 1.5 m from any wall keep e^-4.5 of a perfect particle's
-//! weight): on the standard sequences no run converges (0% success) and tracking from the true
-//! pose drifts away, because the odometry noise (0.1 m per update) spreads the particles faster
-//! than so weak a likelihood pulls them back. Read as cells (the EDT of the lineage's code is in
-//! cells), 2 cells = 0.1 m: tracking is good, but the likelihood is so sharp that the first
-//! updates collapse the particles onto the best early match, often in an artificial maze (42%
-//! success with 4,096 particles). In between, 0.35 to 0.4 m is best with 8 beams per sensor
-//! (78%), 0.6 m with 16 beams per sensor (92%); the default is 0.35 m (`--sigma-obs` sets any
-//! value). The sweep is in the README.
+//! weight): on the standard sequences no run converges and tracking from the true pose drifts
+//! away, because the odometry noise (0.1 m per update) spreads the particles faster than so weak
+//! a likelihood pulls them back. Read as cells (the EDT of the lineage's code is in cells),
+//! 2 cells = 0.1 m: tracking is good, but the likelihood is so sharp that the first updates
+//! collapse the particles onto the best early match, often in an artificial maze. The default is
+//! 0.35 m (`--sigma-obs` sets any value), annealed (`--anneal 3,10`, `kernels::params::Anneal`):
+//! the first update uses 3 x sigma_obs, about the beam end-point error of the best of 4,096
+//! uniformly spread particles, and the factor returns linearly to 1 over 10 updates; `--anneal
+//! 1,0` is the paper's fixed sigma. The sweeps are in the README.
 //!
 //! By default the six standard simulated sequences run in the maze map; `--map` with
 //! `--sequence-dir` localizes recorded or user sequences (format: `scenario::sequence`) in a
@@ -21,7 +22,7 @@
 
 use anyhow::{bail, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use kernels::params::MclParams;
+use kernels::params::{Anneal, MclParams};
 use kernels::variant::Variant;
 use mclsim::eval::metrics::{convergence_curve, evaluate, summarize, RunMetrics};
 use mclsim::eval::plots;
@@ -60,6 +61,10 @@ pub struct Args {
     /// Beams per sensor (4, 8, 16, ..., 64).
     #[arg(long, default_value_t = 8)]
     beams: usize,
+    /// sigma_obs annealing `FACTOR,UPDATES`: the first update uses FACTOR x sigma_obs, which
+    /// returns linearly to sigma_obs over UPDATES updates; `1,0` is the paper's fixed sigma.
+    #[arg(long, default_value = "3,10")]
+    anneal: String,
     /// The simulated world: `maze` (the real maze and three artificial ones, 31.2 m^2) or
     /// `real` (the real maze only, 16 m^2).
     #[arg(long, default_value = "maze")]
@@ -140,6 +145,7 @@ pub fn main(a: Args) -> Result<i32> {
     if kernels::tof::ZoneSelection::middle(a.beams).is_none() {
         bail!("--beams {}: expected 4, 8, 16, 24, ..., 64", a.beams);
     }
+    let anneal = parse_anneal(&a.anneal)?;
     if !(a.sigma_obs > 0.0 && a.sigma_obs.is_finite()) {
         bail!("--sigma-obs must be positive");
     }
@@ -186,6 +192,7 @@ pub fn main(a: Args) -> Result<i32> {
     }
     let params = MclParams {
         sigma_obs: a.sigma_obs,
+        anneal,
         ..MclParams::default()
     };
     let world = World::new(map, params.r_max)?;
@@ -263,8 +270,8 @@ pub fn main(a: Args) -> Result<i32> {
         println!("{}", serde_json::to_string_pretty(&rows)?);
     } else {
         println!(
-            "global localization: {} sequences x {} seeds, sigma_obs {} m, {} beams/sensor, native kernels ({:.1} s)",
-            seqs.len(), a.seeds, a.sigma_obs, a.beams, elapsed
+            "global localization: {} sequences x {} seeds, sigma_obs {} m (annealed {} over {} updates), {} beams/sensor, native kernels ({:.1} s)",
+            seqs.len(), a.seeds, a.sigma_obs, anneal.factor, anneal.updates, a.beams, elapsed
         );
         println!(
             "particles  variant  sensors  runs  success  ATE_rmse_m  ATE_mean_m  convergence_s"
@@ -360,4 +367,20 @@ fn emu_check(
         }
     }
     Ok(0)
+}
+
+/// `FACTOR,UPDATES` of `--anneal`.
+fn parse_anneal(s: &str) -> Result<Anneal> {
+    let bad = || {
+        anyhow::anyhow!(
+            "--anneal {s:?}: expected FACTOR,UPDATES with FACTOR >= 1 (e.g. 3,10; 1,0 = off)"
+        )
+    };
+    let (f, u) = s.split_once(',').ok_or_else(bad)?;
+    let factor: f32 = f.trim().parse().map_err(|_| bad())?;
+    let updates: u32 = u.trim().parse().map_err(|_| bad())?;
+    if !(factor >= 1.0 && factor.is_finite()) {
+        return Err(bad());
+    }
+    Ok(Anneal { factor, updates })
 }

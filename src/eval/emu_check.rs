@@ -42,6 +42,7 @@ pub fn check(world: &World, seq: &Sequence, cfg: &RunConfig) -> Result<EmuCheck>
         first_step: 1,
         noise: cfg.params.sigma_odom,
         sigma_obs: cfg.params.sigma_obs,
+        anneal: cfg.params.anneal,
         particles_at: if cfg.particles <= 1024 {
             ParticlePlacement::L1
         } else {

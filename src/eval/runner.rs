@@ -27,7 +27,7 @@ use kernels::tof::{tof_beams, TofConfig, ZoneSelection};
 use kernels::variant::Variant;
 
 /// sigma_obs used by default, metres: the best of a sweep on the standard sequences with
-/// 8 beams per sensor (see the `localize` command doc and the README).
+/// 8 beams per sensor, annealed 3,10 (see the `localize` command doc and the README).
 pub const DEFAULT_SIGMA_OBS: f32 = 0.35;
 
 /// A map prepared for localization: its distance maps in f32 and u8 and its free cells.
@@ -220,7 +220,6 @@ fn run_typed<E: Real, C: DistanceCell>(
             w.set(i, p);
         }
     }
-    let model = ObservationModel::new(cfg.params.sigma_obs, map);
     let tof = TofConfig {
         zones: ZoneSelection::middle(cfg.beams_per_sensor).expect("beam count"),
         ..TofConfig::default()
@@ -251,13 +250,15 @@ fn run_typed<E: Real, C: DistanceCell>(
             let nbeams = tof_beams(f.front.as_ref(), rear, &tof, &mut beams);
             let ng = to_grid_beams(&beams[..nbeams], map, &mut grid_beams);
             trace.updates += 1;
+            let key = trace.updates as u32;
+            let sigma = cfg.params.anneal.sigma(cfg.params.sigma_obs, key);
             let input = StepInput {
                 map,
-                model,
+                model: ObservationModel::new(sigma, map),
                 beams: &grid_beams[..ng],
                 increment: inc,
                 noise: cfg.params.sigma_odom,
-                rng: rng.step(trace.updates as u32),
+                rng: rng.step(key),
             };
             let mut scratch = StepScratch {
                 prefix: &mut prefix,

@@ -41,6 +41,8 @@ pub struct RunConfig {
     pub noise: MotionNoise,
     /// Observation sigma, metres.
     pub sigma_obs: f32,
+    /// sigma_obs schedule of the first updates.
+    pub anneal: kernels::params::Anneal,
 }
 
 impl RunConfig {
@@ -60,6 +62,7 @@ impl RunConfig {
             first_step: 0,
             noise: p.sigma_odom,
             sigma_obs: p.sigma_obs,
+            anneal: p.anneal,
         }
     }
 
@@ -90,6 +93,8 @@ impl RunConfig {
             origin_x: g.origin_x,
             origin_y: g.origin_y,
             layout: self.layout.code(),
+            anneal_factor: self.anneal.factor,
+            anneal_updates: self.anneal.updates,
         }
     }
 

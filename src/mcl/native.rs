@@ -86,7 +86,6 @@ fn steps<V: VariantTypes, B: DoubleBuffer>(
     let n = inputs.particles.len();
     let map = DistanceMap::from_cells(inputs.map.geometry, inputs.map.r_max, cells)
         .map_err(|e| RunError::Input(format!("bad map: {e:?}")))?;
-    let model = ObservationModel::new(config.sigma_obs, &map);
     let rng = Rng::new(config.seed);
     let nb = block_count(n);
     let mut prefix = vec![0f32; nb + 1];
@@ -95,13 +94,14 @@ fn steps<V: VariantTypes, B: DoubleBuffer>(
     for (s, step) in inputs.steps.iter().enumerate() {
         let mut grid = vec![GridBeam::default(); step.beams.len()];
         to_grid_beams(&step.beams, &map, &mut grid);
+        let key = config.first_step.wrapping_add(s as u32);
         let input = StepInput {
             map: &map,
-            model,
+            model: ObservationModel::new(config.anneal.sigma(config.sigma_obs, key), &map),
             beams: &grid,
             increment: step.increment,
             noise: config.noise,
-            rng: rng.step(config.first_step.wrapping_add(s as u32)),
+            rng: rng.step(key),
         };
         let mut scratch = StepScratch {
             prefix: &mut prefix,
