@@ -20,9 +20,19 @@ fn main() {
     let target_dir = out.join("firmware-target");
     let cargo = env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
+    // Source paths end up in the image (panic locations): map the checkout's path to a fixed
+    // one, so the firmware — and every cycle count — is the same wherever the repository lives.
+    // Cargo joins this array to the rustflags of firmware/.cargo/config.toml.
+    let root = env::var("CARGO_MANIFEST_DIR").unwrap();
+    let toml_string = |s: &str| s.replace('\\', "\\\\").replace('"', "\\\"");
     cmd.current_dir(&fw)
         .args(["build", "--release", "--target", TARGET, "--target-dir"])
-        .arg(&target_dir);
+        .arg(&target_dir)
+        .arg("--config")
+        .arg(format!(
+            "target.{TARGET}.rustflags=[\"--remap-path-prefix={}=/mclsim\"]",
+            toml_string(&root)
+        ));
     // The outer build's settings must not leak into the firmware build (flags for the host,
     // clippy's wrapper, the jobserver of the outer cargo).
     for (k, _) in env::vars() {
