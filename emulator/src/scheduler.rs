@@ -5,15 +5,11 @@
 //! of the shared resources). The chosen core may run until its clock reaches the lowest clock of
 //! the other awake cores.
 //!
-//! The choice runs at every core switch — with cores in lockstep on SPMD code, every few
-//! instructions — so it is a branch-free scan: each core becomes one key `(clock, rank)` packed
-//! in a `u64` (rank = position in the rotation, an asleep core's clock is pushed past every
-//! awake one), and one pass keeps the smallest and second-smallest key.
-
-/// Set in a key's clock for an asleep core (clocks stay far below it: 2^58 cycles).
-const ASLEEP: u64 = 1 << 58;
-/// Bits of the rank in a key (up to 16 cores).
-const RANK_BITS: u32 = 4;
+//! The choice runs at every core switch (with cores in lockstep on SPMD code, every few
+//! instructions), so it is one pass over the clocks in rotation order, from the round-robin
+//! position to the end and then from the start: a strict `<` keeps the first core in that order
+//! among equal clocks, and the pass keeps the lowest and the second-lowest clock with conditional
+//! moves (no data-dependent branches).
 
 /// The scheduler's choice.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -26,36 +22,32 @@ pub struct Choice {
     pub second: u64,
 }
 
-/// Pick the next core among `clock.len()` cores (at most 16) from round-robin position `rr`;
-/// `None` if every core is asleep.
+/// Pick the next core among `clock.len()` cores from round-robin position `rr`; `None` if every
+/// core is asleep.
 #[inline(always)]
 pub fn pick(clock: &[u64], asleep: &[bool], rr: usize) -> Option<Choice> {
     let n = clock.len();
-    debug_assert!(n <= 1 << RANK_BITS && asleep.len() == n && rr < n.max(1));
-    let (mut lo, mut hi) = (u64::MAX, u64::MAX);
-    for (k, (&t, &a)) in clock.iter().zip(asleep).enumerate() {
-        let rank = if k >= rr { k - rr } else { k + n - rr };
-        let key = ((t.min(ASLEEP - 1) | (a as u64 * ASLEEP)) << RANK_BITS) | rank as u64;
-        hi = hi.min(lo.max(key));
-        lo = lo.min(key);
+    let asleep = &asleep[..n];
+    debug_assert!(rr < n.max(1));
+    let (mut lo, mut hi, mut core) = (u64::MAX, u64::MAX, usize::MAX);
+    let mut visit = |k: usize| {
+        // An asleep core never wins and is nobody's limit (awake clocks stay below u64::MAX).
+        let t = if asleep[k] { u64::MAX } else { clock[k] };
+        let less = t < lo;
+        hi = if less { lo } else { hi.min(t) };
+        core = if less { k } else { core };
+        lo = if less { t } else { lo };
+    };
+    for k in rr..n {
+        visit(k);
     }
-    let asleep_key = |key: u64| key == u64::MAX || key >> RANK_BITS >= ASLEEP;
-    if asleep_key(lo) {
-        return None;
+    for k in 0..rr.min(n) {
+        visit(k);
     }
-    let rank = (lo & ((1 << RANK_BITS) - 1)) as usize;
-    Some(Choice {
-        core: if rr + rank >= n {
-            rr + rank - n
-        } else {
-            rr + rank
-        },
-        clock: lo >> RANK_BITS,
-        second: if asleep_key(hi) {
-            u64::MAX
-        } else {
-            hi >> RANK_BITS
-        },
+    (core != usize::MAX).then_some(Choice {
+        core,
+        clock: lo,
+        second: hi,
     })
 }
 
