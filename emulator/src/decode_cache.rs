@@ -70,6 +70,13 @@ impl DecodeCache {
             .then_some((page, ((target >> 1) as usize) & (SLOTS - 1)))
     }
 
+    /// The page of a position from [`DecodeCache::position`] (its slots are empty where nothing
+    /// is decoded or a store invalidated them).
+    #[inline(always)]
+    pub fn page(&self, page: usize) -> &[Inst; SLOTS] {
+        &self.pages[page]
+    }
+
     /// The slot at a position from [`DecodeCache::position`] (empty if it was invalidated).
     #[inline(always)]
     pub fn at(&self, page: usize, slot: usize) -> &Inst {

@@ -382,91 +382,103 @@ impl Machine {
                 let h = &mut self.harts[c];
                 let bus = &mut self.bus;
                 let cache = &mut self.cache;
-                let timing = self.timing.as_mut().expect("timing mode");
+                let ClusterTiming {
+                    clock,
+                    cores,
+                    units,
+                    ..
+                } = self.timing.as_mut().expect("timing mode");
+                let core = &mut cores[c];
+                // The core's clock lives in a local for the turn.
+                let mut now = clock[c];
                 bus.core = c as u32;
-                let mut exit = Exit::Done;
                 let mut first = true;
                 let mut pos = match self.cursor[c] {
                     Some((pc, p, s)) if pc == h.pc => Some((p, s)),
                     _ => None,
                 };
-                loop {
-                    let now = timing.clock[c];
-                    let pc = h.pc;
-                    let (p, s) = match pos {
-                        Some((p, s)) if cache.at(p, s).len != 0 => (p, s),
-                        _ => match cache.position(pc, bus) {
+                let exit = 'page: loop {
+                    let (p, mut s) = match pos.take() {
+                        Some(ps) => ps,
+                        None => match cache.position(h.pc, bus) {
                             Ok(ps) => ps,
-                            Err(_) => {
-                                exit = Exit::Slow;
-                                break;
-                            }
+                            Err(_) => break Exit::Slow,
                         },
                     };
-                    let inst = cache.at(p, s);
-                    if inst.class == Class::System {
-                        exit = Exit::Slow;
-                        break;
-                    }
-                    // Past the limit, only instructions that touch nothing shared may go on, and
-                    // only for a bounded stretch (a core spinning in `j .` must yield).
-                    if !first
-                        && now >= limit
-                        && (now >= limit.saturating_add(RUN_AHEAD)
-                            || timing.touches_shared(c, pc, inst))
-                    {
-                        self.cursor[c] = Some((pc, p, s));
-                        break;
-                    }
-                    first = false;
-                    h.cycle = now;
-                    bus.now = now;
-                    let divisor = if inst.class == Class::Div {
-                        h.x(inst.rs2)
-                    } else {
-                        0
-                    };
-                    let taken = match (inst.exec)(h, inst, bus) {
-                        Next::Seq | Next::Sleep => {
-                            h.pc = pc.wrapping_add(inst.len as u32);
-                            let next = s + inst.len as usize / 2;
-                            pos = (next < SLOTS).then_some((p, next));
-                            false
+                    let page = cache.page(p);
+                    // Instructions of this page, until control leaves it.
+                    loop {
+                        let inst = &page[s];
+                        if inst.len == 0 {
+                            // Not decoded yet (or invalidated): look it up again.
+                            continue 'page;
                         }
-                        Next::Jump(t) => {
-                            h.pc = t;
-                            pos = DecodeCache::same_page(pc, p, t);
-                            true
+                        let pc = h.pc;
+                        if inst.class == Class::System {
+                            break 'page Exit::Slow;
                         }
-                        Next::Trap(e) => {
-                            // Undo nothing: the trap is taken by the general path's handler.
-                            h.pc = pc;
-                            let _ = e;
-                            exit = Exit::Slow;
-                            break;
+                        // Past the limit, only instructions that touch nothing shared may go on,
+                        // and only for a bounded stretch (a core spinning in `j .` must yield).
+                        if !first
+                            && now >= limit
+                            && (now >= limit.saturating_add(RUN_AHEAD)
+                                || core.touches_shared(pc, inst))
+                        {
+                            self.cursor[c] = Some((pc, p, s));
+                            break 'page Exit::Done;
                         }
-                    };
-                    h.instret += 1;
-                    let ex = Executed {
-                        pc,
-                        retired: true,
-                        taken,
-                        misaligned_target: taken
-                            && h.pc & 2 != 0
-                            && match pos {
-                                Some((p, s)) if cache.at(p, s).len != 0 => cache.at(p, s).len == 4,
-                                _ => bus.fetch(h.pc).is_ok_and(|w| w & 3 == 3),
-                            },
-                        access: Some(bus.last_access),
-                        divisor,
-                    };
-                    timing.account(c, inst, &ex, &mut h.counters);
-                    h.cycle = timing.clock[c];
-                    if bus.attention() {
-                        exit = Exit::Attend(inst.regs.dst[0]);
-                        break;
+                        first = false;
+                        h.cycle = now;
+                        bus.now = now;
+                        let divisor = if inst.class == Class::Div {
+                            h.x(inst.rs2)
+                        } else {
+                            0
+                        };
+                        // Where the next instruction is on this page, if it is.
+                        let (taken, here) = match (inst.exec)(h, inst, bus) {
+                            Next::Seq | Next::Sleep => {
+                                h.pc = pc.wrapping_add(inst.len as u32);
+                                s += inst.len as usize / 2;
+                                (false, s < SLOTS)
+                            }
+                            Next::Jump(t) => {
+                                h.pc = t;
+                                s = ((t >> 1) as usize) & (SLOTS - 1);
+                                (true, DecodeCache::same_page(pc, p, t).is_some())
+                            }
+                            Next::Trap(_) => {
+                                // Undo nothing: the trap is taken by the general path's handler.
+                                h.pc = pc;
+                                break 'page Exit::Slow;
+                            }
+                        };
+                        h.instret += 1;
+                        let ex = Executed {
+                            pc,
+                            retired: true,
+                            taken,
+                            misaligned_target: taken
+                                && h.pc & 2 != 0
+                                && if here && page[s].len != 0 {
+                                    page[s].len == 4
+                                } else {
+                                    bus.fetch(h.pc).is_ok_and(|w| w & 3 == 3)
+                                },
+                            access: Some(bus.last_access),
+                            divisor,
+                        };
+                        core.account(units, &mut now, c, inst, &ex, &mut h.counters);
+                        if bus.attention() {
+                            break 'page Exit::Attend(inst.regs.dst[0]);
+                        }
+                        if !here {
+                            continue 'page;
+                        }
                     }
-                }
+                };
+                clock[c] = now;
+                h.cycle = now;
                 exit
             };
             let step = match exit {
@@ -685,7 +697,7 @@ impl Machine {
         }
         if std::mem::take(&mut self.bus.icache_flush) {
             if let Some(t) = self.timing.as_mut() {
-                t.icache.flush();
+                t.units.icache.flush();
             }
         }
         while let Some(a) = self.bus.pop_dirty_code() {

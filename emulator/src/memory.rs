@@ -87,7 +87,7 @@ pub struct Bus {
     regions: Vec<Region>,
     /// Region index + 1 for each MiB of the address space (0: nothing mapped there); an access
     /// looks up its MiB, then checks the offset against that region's size.
-    by_mib: Vec<u8>,
+    by_mib: Box<[u8; 1 << 12]>,
     /// Address of the HTIF `tohost` word, when the program has one.
     pub tohost: Option<u32>,
     /// Set when the program asks to stop (also raises `attention`).
@@ -154,7 +154,7 @@ impl Bus {
             });
         }
         regions.sort_by_key(|r| r.base);
-        let mut by_mib = vec![0u8; 1 << 12];
+        let mut by_mib = Box::new([0u8; 1 << 12]);
         for (i, r) in regions.iter().enumerate() {
             let last = (r.base as u64 + r.size as u64 - 1) >> 20;
             for m in (r.base >> 20) as u64..=last {
@@ -516,8 +516,8 @@ impl Bus {
 fn read_le(m: &[u8], off: usize, size: u32) -> u32 {
     match size {
         1 => m[off] as u32,
-        2 => u16::from_le_bytes([m[off], m[off + 1]]) as u32,
-        _ => u32::from_le_bytes([m[off], m[off + 1], m[off + 2], m[off + 3]]),
+        2 => u16::from_le_bytes(m[off..off + 2].try_into().expect("2 bytes")) as u32,
+        _ => u32::from_le_bytes(m[off..off + 4].try_into().expect("4 bytes")),
     }
 }
 

@@ -117,30 +117,21 @@ fn target(addr: u32) -> Target {
     }
 }
 
-/// Cluster-wide timing state: the cores' clocks and scoreboards and the shared resources.
+/// The units the cores share: TCDM banks, the L2 port and banks, the FPU instances, the divide /
+/// square-root unit and the instruction cache.
 #[derive(Clone, Debug)]
-pub struct ClusterTiming {
-    /// Local clock of each core: the earliest cycle its next instruction may issue (kept apart
-    /// from the scoreboards so the scheduler's scan reads one cache line).
-    pub clock: Vec<u64>,
-    pub cores: Vec<CoreTiming>,
+pub struct Units {
     tcdm: Banks,
     l2_banks: Banks,
     l2_port: Banks,
     fpu: Banks,
     fdiv: Banks,
     pub icache: ICache,
-    /// Issue information of the last accounted instruction (kept only with `trace`).
-    pub last: Issued,
-    /// Keep [`ClusterTiming::last`] up to date (timing traces).
-    pub trace: bool,
 }
 
-impl ClusterTiming {
-    pub fn new(cores: usize) -> ClusterTiming {
-        ClusterTiming {
-            clock: vec![0; cores],
-            cores: (0..cores).map(|_| CoreTiming::new()).collect(),
+impl Units {
+    fn new() -> Units {
+        Units {
             tcdm: Banks::new(map::L1_BANKS as usize, cl::TCDM_BANK_BUSY),
             l2_banks: Banks::new(cl::L2_BANKS as usize, 1),
             l2_port: Banks::new(1, 1),
@@ -152,17 +143,11 @@ impl ClusterTiming {
                 cl::ICACHE_LINE,
                 cl::ICACHE_REFILL,
             ),
-            last: Issued {
-                issue: 0,
-                stall: 0,
-                cause: "",
-                next: 0,
-            },
-            trace: false,
         }
     }
 
     /// Grant one access to `addr` requested at cycle `t`: (grant cycle, latency).
+    #[inline(always)]
     fn access(&mut self, addr: u32, t: u64, k: &mut Counters) -> (u64, u64) {
         match target(addr) {
             Target::Tcdm => {
@@ -181,28 +166,109 @@ impl ClusterTiming {
             Target::TestRam => (t, cl::TEST_RAM_LATENCY),
         }
     }
+}
+
+/// Cluster-wide timing state: the cores' clocks and scoreboards and the shared units.
+#[derive(Clone, Debug)]
+pub struct ClusterTiming {
+    /// Local clock of each core: the earliest cycle its next instruction may issue (kept apart
+    /// from the scoreboards so the scheduler's scan reads one cache line).
+    pub clock: Vec<u64>,
+    pub cores: Vec<CoreTiming>,
+    pub units: Units,
+    /// Issue information of the last accounted instruction (kept only with `trace`).
+    pub last: Issued,
+    /// Keep [`ClusterTiming::last`] up to date (timing traces).
+    pub trace: bool,
+}
+
+impl ClusterTiming {
+    pub fn new(cores: usize) -> ClusterTiming {
+        ClusterTiming {
+            clock: vec![0; cores],
+            cores: (0..cores).map(|_| CoreTiming::new()).collect(),
+            units: Units::new(),
+            last: Issued {
+                issue: 0,
+                stall: 0,
+                cause: "",
+                next: 0,
+            },
+            trace: false,
+        }
+    }
 
     /// Account one executed instruction on core `c`; updates its clock and `counters`, and
     /// records in [`ClusterTiming::last`] when it issued and why it waited (for timing traces).
     #[inline(always)]
     pub fn account(&mut self, c: usize, inst: &Inst, ex: &Executed, k: &mut Counters) {
-        let start = self.clock[c];
+        let issued = self.cores[c].account(&mut self.units, &mut self.clock[c], c, inst, ex, k);
+        if self.trace {
+            self.last = issued;
+        }
+    }
+
+    /// Core `c` sleeps from its current time until `wake`: its clock jumps there.
+    pub fn sleep_until(&mut self, c: usize, wake: u64, k: &mut Counters) {
+        if wake > self.clock[c] {
+            k.sleep += wake - self.clock[c];
+            self.clock[c] = wake;
+        }
+        // The fetch stream restarts after a sleep.
+        self.cores[c].fetch_line = u32::MAX;
+    }
+
+    /// One DMA beat at cycle `at`: the L2 port and the TCDM banks of the words of
+    /// `[tcdm, tcdm + len)`; returns the cycle the engine can start its next beat.
+    pub fn dma_beat(&mut self, at: u64, tcdm: u32, len: u32) -> u64 {
+        let u = &mut self.units;
+        let p = u.l2_port.request(0, at);
+        let mut end = p;
+        let mut w = tcdm & !3;
+        while w < tcdm + len {
+            end = end.max(u.tcdm.request(tcdm_bank(w, map::L1_BANKS), p));
+            w += 4;
+        }
+        end + 1
+    }
+
+    /// A trap redirects the fetch: it costs a jump (EST: as a taken jump to `mtvec`).
+    pub fn trap(&mut self, c: usize) {
+        self.clock[c] += pl::JUMP;
+    }
+}
+
+impl CoreTiming {
+    /// Account one executed instruction of this core (core `c` of the cluster) whose clock is
+    /// `clock`: issue it against the scoreboard and the shared `units`, advance `clock` to the
+    /// earliest issue of the next instruction, count stalls in `k`. Returns when it issued and
+    /// why it waited (for timing traces).
+    #[inline(always)]
+    pub fn account(
+        &mut self,
+        units: &mut Units,
+        clock: &mut u64,
+        c: usize,
+        inst: &Inst,
+        ex: &Executed,
+        k: &mut Counters,
+    ) -> Issued {
+        let start = *clock;
         let last_byte = ex.pc + inst.len as u32 - 1;
-        let line = self.cores[c].fetch_line;
+        let line = self.fetch_line;
         let t = if ex.pc >> 4 == line && last_byte >> 4 == line {
             start
         } else {
-            self.fetch(c, ex.pc, inst.len, start, k)
+            self.fetch(&mut units.icache, ex.pc, inst.len, start, k)
         };
-        let core = &self.cores[c];
         // Operands.
         let mut issue = t;
         let mut late = Producer::Alu;
         for &s in &inst.regs.src {
-            let r = core.ready[s as usize & 63];
+            let r = self.ready[s as usize & 63];
             if s != 0 && r > issue {
                 issue = r;
-                late = core.producer[s as usize & 63];
+                late = self.producer[s as usize & 63];
             }
         }
         let wait = issue - t;
@@ -261,7 +327,7 @@ impl ClusterTiming {
             }
             Class::Jal => (jump(pl::JUMP, k), issue + 1, Producer::Alu, 0),
             Class::Jalr => {
-                let dep = core.prev_dst.contains(&inst.rs1) && inst.rs1 != 0;
+                let dep = self.prev_dst.contains(&inst.rs1) && inst.rs1 != 0;
                 let extra = if dep { pl::JALR_DEPENDENCY } else { 0 };
                 (jump(pl::JUMP + extra, k), issue + 1, Producer::Alu, 0)
             }
@@ -286,7 +352,7 @@ impl ClusterTiming {
                 let mut at = issue;
                 let mut ready = issue;
                 for &w in &words[..n] {
-                    let (g, lat) = self.access(w, at, k);
+                    let (g, lat) = units.access(w, at, k);
                     let resume = g + 1.max(lat.saturating_sub(1));
                     if target(w) == Target::L2 {
                         k.l2_wait += resume - at - 1;
@@ -301,7 +367,7 @@ impl ClusterTiming {
             }
             Class::Fpu => {
                 let unit = c % cl::FPU_INSTANCES as usize;
-                let start = self.fpu.request(unit, issue);
+                let start = units.fpu.request(unit, issue);
                 k.fpu_contention += start - issue;
                 (start + 1, start + 1 + cl::FPU_LATENCY, Producer::Fpu, 0)
             }
@@ -311,27 +377,23 @@ impl ClusterTiming {
                 } else {
                     cl::FDIV_F16
                 };
-                let start = self.fdiv.request_for(0, issue, lat);
+                let start = units.fdiv.request_for(0, issue, lat);
                 k.fpu_contention += start - issue;
                 (start + 1, start + lat, Producer::Fpu, 0)
             }
         };
-        let core = &mut self.cores[c];
         let [d0, d1] = inst.regs.dst;
         if d0 != 0 {
-            core.ready[d0 as usize & 63] = result;
-            core.producer[d0 as usize & 63] = producer;
+            self.ready[d0 as usize & 63] = result;
+            self.producer[d0 as usize & 63] = producer;
         }
         if d1 != 0 {
             // The address write-back of a post-increment access comes from the ALU.
-            core.ready[d1 as usize & 63] = second.max(issue + 1);
-            core.producer[d1 as usize & 63] = Producer::Alu;
+            self.ready[d1 as usize & 63] = second.max(issue + 1);
+            self.producer[d1 as usize & 63] = Producer::Alu;
         }
-        core.prev_dst = inst.regs.dst;
-        self.clock[c] = next;
-        if !self.trace {
-            return;
-        }
+        self.prev_dst = inst.regs.dst;
+        *clock = next;
         let cause = if t > start {
             "icache"
         } else {
@@ -343,19 +405,19 @@ impl ClusterTiming {
                 (true, Producer::Alu) => "dep",
             }
         };
-        self.last = Issued {
+        Issued {
             issue,
             stall: issue - start,
             cause,
             next,
-        };
+        }
     }
 
-    /// Does executing `inst` at `pc` on core `c` touch a shared resource (memory, FPU, divider,
-    /// a new instruction-cache line)? Instructions that do not can run ahead of the other cores'
+    /// Does executing `inst` at `pc` touch a shared resource (memory, FPU, divider, a new
+    /// instruction-cache line)? Instructions that do not can run ahead of the other cores'
     /// clocks: their timing depends on their own core only.
     #[inline(always)]
-    pub fn touches_shared(&self, c: usize, pc: u32, inst: &Inst) -> bool {
+    pub fn touches_shared(&self, pc: u32, inst: &Inst) -> bool {
         let shared_class = !matches!(
             inst.class,
             Class::Alu
@@ -367,7 +429,7 @@ impl ClusterTiming {
                 | Class::Jalr
                 | Class::Csr
         );
-        let line = self.cores[c].fetch_line;
+        let line = self.fetch_line;
         let new_line = pc >> 4 != line || (pc + inst.len as u32 - 1) >> 4 != line;
         shared_class || (new_line && pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE)
     }
@@ -375,10 +437,17 @@ impl ClusterTiming {
     /// Instruction fetch at cycle `t`: code in L2 goes through the instruction cache. Returns
     /// the cycle the instruction is available.
     #[inline(never)]
-    fn fetch(&mut self, c: usize, pc: u32, len: u8, mut t: u64, k: &mut Counters) -> u64 {
+    fn fetch(
+        &mut self,
+        icache: &mut ICache,
+        pc: u32,
+        len: u8,
+        mut t: u64,
+        k: &mut Counters,
+    ) -> u64 {
         if target(pc) != Target::L2 {
             // Uncached code (TCDM, test RAM): remember the line so the next fetch skips this.
-            self.cores[c].fetch_line = if pc >> 4 == (pc + len as u32 - 1) >> 4 {
+            self.fetch_line = if pc >> 4 == (pc + len as u32 - 1) >> 4 {
                 pc >> 4
             } else {
                 u32::MAX
@@ -386,47 +455,19 @@ impl ClusterTiming {
             return t;
         }
         for a in [pc, pc + len as u32 - 1] {
-            let line = self.icache.line(a);
-            if line == self.cores[c].fetch_line {
+            let line = icache.line(a);
+            if line == self.fetch_line {
                 continue;
             }
-            let l = self.icache.fetch(line, t);
+            let l = icache.fetch(line, t);
             if l.miss {
                 k.icache_misses += 1;
             }
             k.icache_stall += l.ready - t;
             t = l.ready;
-            self.cores[c].fetch_line = line;
+            self.fetch_line = line;
         }
         t
-    }
-
-    /// Core `c` sleeps from its current time until `wake`: its clock jumps there.
-    pub fn sleep_until(&mut self, c: usize, wake: u64, k: &mut Counters) {
-        if wake > self.clock[c] {
-            k.sleep += wake - self.clock[c];
-            self.clock[c] = wake;
-        }
-        // The fetch stream restarts after a sleep.
-        self.cores[c].fetch_line = u32::MAX;
-    }
-
-    /// One DMA beat at cycle `at`: the L2 port and the TCDM banks of the words of
-    /// `[tcdm, tcdm + len)`; returns the cycle the engine can start its next beat.
-    pub fn dma_beat(&mut self, at: u64, tcdm: u32, len: u32) -> u64 {
-        let p = self.l2_port.request(0, at);
-        let mut end = p;
-        let mut w = tcdm & !3;
-        while w < tcdm + len {
-            end = end.max(self.tcdm.request(tcdm_bank(w, map::L1_BANKS), p));
-            w += 4;
-        }
-        end + 1
-    }
-
-    /// A trap redirects the fetch: it costs a jump (EST: as a taken jump to `mtvec`).
-    pub fn trap(&mut self, c: usize) {
-        self.clock[c] += pl::JUMP;
     }
 }
 
