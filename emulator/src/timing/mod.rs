@@ -254,24 +254,34 @@ impl CoreTiming {
         k: &mut Counters,
     ) -> Issued {
         let start = *clock;
-        let last_byte = ex.pc + inst.len as u32 - 1;
-        let line = self.fetch_line;
-        let t = if ex.pc >> 4 == line && last_byte >> 4 == line {
-            start
-        } else {
-            self.fetch(&mut units.icache, ex.pc, inst.len, start, k)
-        };
-        // Operands.
-        let mut issue = t;
-        let mut late = Producer::Alu;
-        for &s in &inst.regs.src {
-            let r = self.ready[s as usize & 63];
-            if s != 0 && r > issue {
-                issue = r;
-                late = self.producer[s as usize & 63];
+        let t = if ex.pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE {
+            let line = self.fetch_line;
+            let last_byte = ex.pc + inst.len as u32 - 1;
+            if ex.pc >> 4 == line && last_byte >> 4 == line {
+                start
+            } else {
+                self.fetch(&mut units.icache, ex.pc, inst.len, start, k)
             }
-        }
+        } else {
+            // Uncached code (TCDM, test RAM): no fetch cost; no L2 line is being fetched.
+            self.fetch_line = u32::MAX;
+            start
+        };
+        // Operands: the instruction waits for its latest source (register 0, the "no register"
+        // of the usage lists, is never written, so it is always ready).
+        let [s0, s1, s2] = inst.regs.src.map(|s| self.ready[s as usize & 63]);
+        let issue = t.max(s0).max(s1).max(s2);
         let wait = issue - t;
+        // The wait is counted by what produced the first source that was that late.
+        let late = if wait == 0 {
+            Producer::Alu
+        } else {
+            let r = inst.regs.src[[s0, s1, s2]
+                .iter()
+                .position(|&r| r == issue)
+                .unwrap_or(0)];
+            self.producer[r as usize & 63]
+        };
         match late {
             Producer::Load => k.load_stall += wait,
             Producer::MulDiv => k.muldiv_stall += wait,
@@ -434,8 +444,8 @@ impl CoreTiming {
         shared_class || (new_line && pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE)
     }
 
-    /// Instruction fetch at cycle `t`: code in L2 goes through the instruction cache. Returns
-    /// the cycle the instruction is available.
+    /// Instruction fetch of code in L2 at cycle `t`, through the instruction cache. Returns the
+    /// cycle the instruction is available.
     #[inline(never)]
     fn fetch(
         &mut self,
@@ -445,15 +455,6 @@ impl CoreTiming {
         mut t: u64,
         k: &mut Counters,
     ) -> u64 {
-        if target(pc) != Target::L2 {
-            // Uncached code (TCDM, test RAM): remember the line so the next fetch skips this.
-            self.fetch_line = if pc >> 4 == (pc + len as u32 - 1) >> 4 {
-                pc >> 4
-            } else {
-                u32::MAX
-            };
-            return t;
-        }
         for a in [pc, pc + len as u32 - 1] {
             let line = icache.line(a);
             if line == self.fetch_line {
