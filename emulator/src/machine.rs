@@ -737,7 +737,7 @@ impl Machine {
             return Step::Stopped(Exit::Trap {
                 core: h.core_id(),
                 pc: h.pc,
-                cause: e.cause,
+                cause: e.cause as u32,
                 tval: e.tval,
                 inst,
             });
