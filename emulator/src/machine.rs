@@ -373,133 +373,147 @@ impl Machine {
     #[inline(never)]
     fn run_timed_until(&mut self, mut c: usize, mut limit: u64) -> (usize, Step) {
         enum Exit {
-            Done,
+            /// The core reached its limit and the general loop must pick (DMA work, rescan).
+            Yield,
             Slow,
             Attend(u8),
         }
         loop {
             let exit = {
-                let h = &mut self.harts[c];
+                let n = self.harts.len();
+                let harts = &mut self.harts[..n];
                 let bus = &mut self.bus;
                 let cache = &mut self.cache;
+                let cursor = &mut self.cursor[..n];
+                let asleep = &self.asleep[..n];
+                let rr = &mut self.rr;
+                // Only `attend` sets it, and that leaves this loop.
+                let rescan = self.rescan;
+                let max_cycles = self.max_cycles;
                 let ClusterTiming {
                     clock,
                     cores,
                     units,
                     ..
                 } = self.timing.as_mut().expect("timing mode");
-                let core = &mut cores[c];
-                // The core's clock lives in a local for the turn.
-                let mut now = clock[c];
-                bus.core = c as u32;
-                let mut first = true;
-                let mut pos = match self.cursor[c] {
-                    Some((pc, p, s)) if pc == h.pc => Some((p, s)),
-                    _ => None,
-                };
-                let exit = 'page: loop {
-                    let (p, mut s) = match pos.take() {
-                        Some(ps) => ps,
-                        None => match cache.position(h.pc, bus) {
-                            Ok(ps) => ps,
-                            Err(_) => break Exit::Slow,
-                        },
+                let clock = &mut clock[..n];
+                let cores = &mut cores[..n];
+                // One turn per iteration: switching cores stays inside this loop.
+                'turn: loop {
+                    let h = &mut harts[c];
+                    let core = &mut cores[c];
+                    // The core's clock lives in a local for the turn.
+                    let mut now = clock[c];
+                    bus.core = c as u32;
+                    let mut first = true;
+                    let mut pos = match cursor[c] {
+                        Some((pc, p, s)) if pc == h.pc => Some((p, s)),
+                        _ => None,
                     };
-                    let page = cache.page(p);
-                    // Instructions of this page, until control leaves it.
-                    loop {
-                        let inst = &page[s];
-                        if inst.len == 0 {
-                            // Not decoded yet (or invalidated): look it up again.
-                            continue 'page;
-                        }
-                        let pc = h.pc;
-                        if inst.class == Class::System {
-                            break 'page Exit::Slow;
-                        }
-                        // Past the limit, only instructions that touch nothing shared may go on,
-                        // and only for a bounded stretch (a core spinning in `j .` must yield).
-                        if !first
-                            && now >= limit
-                            && (now >= limit.saturating_add(RUN_AHEAD)
-                                || core.touches_shared(pc, inst))
-                        {
-                            self.cursor[c] = Some((pc, p, s));
-                            break 'page Exit::Done;
-                        }
-                        first = false;
-                        h.cycle = now;
-                        bus.now = now;
-                        let divisor = if inst.class == Class::Div {
-                            h.x(inst.rs2)
-                        } else {
-                            0
+                    let exit = 'page: loop {
+                        let (p, mut s) = match pos.take() {
+                            Some(ps) => ps,
+                            None => match cache.position(h.pc, bus) {
+                                Ok(ps) => ps,
+                                Err(_) => break Exit::Slow,
+                            },
                         };
-                        // Where the next instruction is on this page, if it is.
-                        let (taken, here) = match (inst.exec)(h, inst, bus) {
-                            Next::Seq | Next::Sleep => {
-                                h.pc = pc.wrapping_add(inst.len as u32);
-                                s += inst.len as usize / 2;
-                                (false, s < SLOTS)
+                        let page = cache.page(p);
+                        // Instructions of this page, until control leaves it.
+                        loop {
+                            let inst = &page[s];
+                            if inst.len == 0 {
+                                // Not decoded yet (or invalidated): look it up again.
+                                continue 'page;
                             }
-                            Next::Jump(t) => {
-                                h.pc = t;
-                                s = ((t >> 1) as usize) & (SLOTS - 1);
-                                (true, DecodeCache::same_page(pc, p, t).is_some())
-                            }
-                            Next::Trap(_) => {
-                                // Undo nothing: the trap is taken by the general path's handler.
-                                h.pc = pc;
+                            let pc = h.pc;
+                            if inst.class == Class::System {
                                 break 'page Exit::Slow;
                             }
-                        };
-                        h.instret += 1;
-                        let ex = Executed {
-                            pc,
-                            retired: true,
-                            taken,
-                            misaligned_target: taken
-                                && h.pc & 2 != 0
-                                && if here && page[s].len != 0 {
-                                    page[s].len == 4
-                                } else {
-                                    bus.fetch(h.pc).is_ok_and(|w| w & 3 == 3)
-                                },
-                            access: Some(bus.last_access),
-                            divisor,
-                        };
-                        core.account(units, &mut now, c, inst, &ex, &mut h.counters);
-                        if bus.attention() {
-                            break 'page Exit::Attend(inst.regs.dst[0]);
+                            // Past the limit, only instructions that touch nothing shared may go
+                            // on, and only for a bounded stretch (a core spinning in `j .` must
+                            // yield).
+                            if !first
+                                && now >= limit
+                                && (now >= limit.saturating_add(RUN_AHEAD)
+                                    || core.touches_shared(pc, inst))
+                            {
+                                cursor[c] = Some((pc, p, s));
+                                break 'page Exit::Yield;
+                            }
+                            first = false;
+                            h.cycle = now;
+                            bus.now = now;
+                            let divisor = if inst.class == Class::Div {
+                                h.x(inst.rs2)
+                            } else {
+                                0
+                            };
+                            // Where the next instruction is on this page, if it is.
+                            let (taken, here) = match (inst.exec)(h, inst, bus) {
+                                Next::Seq | Next::Sleep => {
+                                    h.pc = pc.wrapping_add(inst.len as u32);
+                                    s += inst.len as usize / 2;
+                                    (false, s < SLOTS)
+                                }
+                                Next::Jump(t) => {
+                                    h.pc = t;
+                                    s = ((t >> 1) as usize) & (SLOTS - 1);
+                                    (true, DecodeCache::same_page(pc, p, t).is_some())
+                                }
+                                Next::Trap(_) => {
+                                    // Undo nothing: the general path's handler takes the trap.
+                                    h.pc = pc;
+                                    break 'page Exit::Slow;
+                                }
+                            };
+                            h.instret += 1;
+                            let ex = Executed {
+                                pc,
+                                retired: true,
+                                taken,
+                                misaligned_target: taken
+                                    && h.pc & 2 != 0
+                                    && if here && page[s].len != 0 {
+                                        page[s].len == 4
+                                    } else {
+                                        bus.fetch(h.pc).is_ok_and(|w| w & 3 == 3)
+                                    },
+                                access: Some(bus.last_access),
+                                divisor,
+                            };
+                            core.account(units, &mut now, c, inst, &ex, &mut h.counters);
+                            if bus.attention() {
+                                break 'page Exit::Attend(inst.regs.dst[0]);
+                            }
+                            if !here {
+                                continue 'page;
+                            }
                         }
-                        if !here {
-                            continue 'page;
-                        }
+                    };
+                    clock[c] = now;
+                    h.cycle = now;
+                    if !matches!(exit, Exit::Yield) {
+                        break exit;
                     }
-                };
-                clock[c] = now;
-                h.cycle = now;
-                exit
+                    // Switch to the next core here unless the general loop has work to do.
+                    if bus.dma.active() || rescan {
+                        break exit;
+                    }
+                    let Some(ch) = scheduler::pick(clock, asleep, *rr) else {
+                        break exit;
+                    };
+                    if ch.clock > max_cycles {
+                        break exit;
+                    }
+                    *rr = if ch.core + 1 == n { 0 } else { ch.core + 1 };
+                    c = ch.core;
+                    limit = ch.second.min(max_cycles.saturating_add(1));
+                    continue 'turn;
+                }
             };
             let step = match exit {
-                Exit::Done => {
-                    // Switch to the next core here unless the general loop has work to do.
-                    if self.bus.dma.active() || self.rescan {
-                        return (c, Step::Ran);
-                    }
-                    let n = self.harts.len();
-                    let clock = &self.timing.as_ref().expect("timing mode").clock[..n];
-                    let Some(ch) = scheduler::pick(clock, &self.asleep[..n], self.rr) else {
-                        return (c, Step::Ran);
-                    };
-                    if ch.clock > self.max_cycles {
-                        return (c, Step::Ran);
-                    }
-                    self.rr = if ch.core + 1 == n { 0 } else { ch.core + 1 };
-                    c = ch.core;
-                    limit = ch.second.min(self.max_cycles.saturating_add(1));
-                    continue;
-                }
+                Exit::Yield => return (c, Step::Ran),
                 Exit::Slow => self.step_timed(c, &mut None),
                 Exit::Attend(dst) => match self.attend(c, dst) {
                     Step::Ran if self.asleep[c] => Step::Slept,

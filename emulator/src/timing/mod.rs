@@ -276,10 +276,7 @@ impl CoreTiming {
         let late = if wait == 0 {
             Producer::Alu
         } else {
-            let r = inst.regs.src[[s0, s1, s2]
-                .iter()
-                .position(|&r| r == issue)
-                .unwrap_or(0)];
+            let r = inst.regs.src[[s0, s1, s2].iter().position(|&r| r == issue).unwrap_or(0)];
             self.producer[r as usize & 63]
         };
         match late {
