@@ -398,6 +398,12 @@ impl Machine {
                 } = self.timing.as_mut().expect("timing mode");
                 let clock = &mut clock[..n];
                 let cores = &mut cores[..n];
+                // The scheduler's keys; within this loop only the running core's changes.
+                let mut keys = [u64::MAX; scheduler::MAX_CORES];
+                let keys = &mut keys[..n];
+                for (k, key) in keys.iter_mut().enumerate() {
+                    *key = scheduler::awake_key(clock[k], asleep[k]);
+                }
                 // One turn per iteration: switching cores stays inside this loop.
                 'turn: loop {
                     let h = &mut harts[c];
@@ -492,6 +498,7 @@ impl Machine {
                         }
                     };
                     clock[c] = now;
+                    keys[c] = now;
                     h.cycle = now;
                     if !matches!(exit, Exit::Yield) {
                         break exit;
@@ -500,7 +507,7 @@ impl Machine {
                     if bus.dma.active() || rescan {
                         break exit;
                     }
-                    let Some(ch) = scheduler::pick(clock, asleep, *rr) else {
+                    let Some(ch) = scheduler::pick_keys(keys, *rr) else {
                         break exit;
                     };
                     if ch.clock > max_cycles {

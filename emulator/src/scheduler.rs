@@ -26,13 +26,36 @@ pub struct Choice {
 /// core is asleep.
 #[inline(always)]
 pub fn pick(clock: &[u64], asleep: &[bool], rr: usize) -> Option<Choice> {
-    let n = clock.len();
-    let asleep = &asleep[..n];
+    let mut keys = [u64::MAX; MAX_CORES];
+    let n = clock.len().min(MAX_CORES);
+    for (k, key) in keys[..n].iter_mut().enumerate() {
+        *key = awake_key(clock[k], asleep[k]);
+    }
+    pick_keys(&keys[..n], rr)
+}
+
+/// Most cores [`pick`] handles.
+pub const MAX_CORES: usize = 16;
+
+/// The key [`pick_keys`] takes for a core: its clock, or `u64::MAX` if it is asleep (awake clocks
+/// stay below `u64::MAX`).
+#[inline(always)]
+pub fn awake_key(clock: u64, asleep: bool) -> u64 {
+    if asleep {
+        u64::MAX
+    } else {
+        clock
+    }
+}
+
+/// [`pick`] over keys from [`awake_key`].
+#[inline(always)]
+pub fn pick_keys(keys: &[u64], rr: usize) -> Option<Choice> {
+    let n = keys.len();
     debug_assert!(rr < n.max(1));
     let (mut lo, mut hi, mut core) = (u64::MAX, u64::MAX, usize::MAX);
     let mut visit = |k: usize| {
-        // An asleep core never wins and is nobody's limit (awake clocks stay below u64::MAX).
-        let t = if asleep[k] { u64::MAX } else { clock[k] };
+        let t = keys[k];
         let less = t < lo;
         hi = if less { lo } else { hi.min(t) };
         core = if less { k } else { core };
