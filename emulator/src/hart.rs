@@ -158,7 +158,7 @@ impl Hart {
     /// exceptions whatever the vectoring mode).
     pub fn take_trap(&mut self, e: Exception) {
         self.mepc = self.pc;
-        self.mcause = e.cause as u32;
+        self.mcause = e.cause;
         self.mtval = e.tval;
         let mie = self.mstatus & mstatus::MIE != 0;
         self.mstatus &= !(mstatus::MIE | mstatus::MPIE);

@@ -758,7 +758,7 @@ impl Machine {
             return Step::Stopped(Exit::Trap {
                 core: h.core_id(),
                 pc: h.pc,
-                cause: e.cause as u32,
+                cause: e.cause,
                 tval: e.tval,
                 inst,
             });

@@ -10,7 +10,7 @@ use super::{cause, Class, Encoding, Exception, Inst, Next, Ops};
 use crate::hart::Hart;
 use crate::memory::Bus;
 
-fn misaligned(c: u8, addr: u32) -> Next {
+fn misaligned(c: u32, addr: u32) -> Next {
     Next::Trap(Exception {
         cause: c,
         tval: addr,

@@ -48,32 +48,26 @@ pub enum Next {
 }
 
 /// A synchronous exception: `mcause` and `mtval` as the privileged specification defines them.
-///
-/// Packed so that [`Next`] fits in 8 bytes and comes back from an instruction in a register.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(C, packed)]
 pub struct Exception {
-    pub cause: u8,
+    pub cause: u32,
     pub tval: u32,
 }
 
 /// `mcause` values of the synchronous exceptions (privileged spec, table 3.6).
 pub mod cause {
-    pub const MISALIGNED_FETCH: u8 = 0;
-    pub const FETCH_ACCESS: u8 = 1;
-    pub const ILLEGAL_INSTRUCTION: u8 = 2;
-    pub const BREAKPOINT: u8 = 3;
-    pub const MISALIGNED_LOAD: u8 = 4;
-    pub const LOAD_ACCESS: u8 = 5;
-    pub const MISALIGNED_STORE: u8 = 6;
-    pub const STORE_ACCESS: u8 = 7;
-    pub const ECALL_M: u8 = 11;
+    pub const MISALIGNED_FETCH: u32 = 0;
+    pub const FETCH_ACCESS: u32 = 1;
+    pub const ILLEGAL_INSTRUCTION: u32 = 2;
+    pub const BREAKPOINT: u32 = 3;
+    pub const MISALIGNED_LOAD: u32 = 4;
+    pub const LOAD_ACCESS: u32 = 5;
+    pub const MISALIGNED_STORE: u32 = 6;
+    pub const STORE_ACCESS: u32 = 7;
+    pub const ECALL_M: u32 = 11;
 
     /// A readable name for a cause, for error messages.
     pub fn name(cause: u32) -> &'static str {
-        let Ok(cause) = u8::try_from(cause) else {
-            return "unknown cause";
-        };
         match cause {
             MISALIGNED_FETCH => "instruction address misaligned",
             FETCH_ACCESS => "instruction access fault",
