@@ -411,7 +411,10 @@ impl Machine {
                     // The core's clock lives in a local for the turn.
                     let mut now = clock[c];
                     bus.core = c as u32;
-                    let mut first = true;
+                    // The first instruction of a turn always runs (the core won the pick); the
+                    // limits apply from the second one on.
+                    let (mut lim, mut lim_ahead) = (u64::MAX, u64::MAX);
+                    let limit_ahead = limit.saturating_add(RUN_AHEAD);
                     let mut pos = match cursor[c] {
                         Some((pc, p, s)) if pc == h.pc => Some((p, s)),
                         _ => None,
@@ -439,15 +442,10 @@ impl Machine {
                             // Past the limit, only instructions that touch nothing shared may go
                             // on, and only for a bounded stretch (a core spinning in `j .` must
                             // yield).
-                            if !first
-                                && now >= limit
-                                && (now >= limit.saturating_add(RUN_AHEAD)
-                                    || core.touches_shared(pc, inst))
-                            {
+                            if now >= lim && (now >= lim_ahead || core.touches_shared(pc, inst)) {
                                 cursor[c] = Some((pc, p, s));
                                 break 'page Exit::Yield;
                             }
-                            first = false;
                             h.cycle = now;
                             bus.now = now;
                             let divisor = if inst.class == Class::Div {
@@ -489,6 +487,7 @@ impl Machine {
                                 divisor,
                             };
                             core.account(units, &mut now, c, inst, &ex, &mut h.counters);
+                            (lim, lim_ahead) = (limit, limit_ahead);
                             if bus.attention() {
                                 break 'page Exit::Attend(inst.regs.dst[0]);
                             }
