@@ -6,22 +6,22 @@
 //! cores missing on the same line at nearly the same time pay one refill, the second one waiting
 //! for it.
 
-/// One way of a set.
-#[derive(Clone, Copy, Debug, Default)]
-struct Way {
-    tag: u32,
-    valid: bool,
-    /// Cycle at which the line's data is present.
-    ready: u64,
-    /// Last use, for LRU.
-    used: u64,
-}
+/// The tag of an invalid way (real tags are line numbers shifted right, far below it).
+const INVALID: u32 = u32::MAX;
 
-/// The instruction cache.
+/// Ways per set (`cost_models::cluster::ICACHE_WAYS`), fixed at build time so a lookup is a few
+/// unrolled compares.
+const WAYS: usize = cost_models::cluster::ICACHE_WAYS as usize;
+
+/// The instruction cache, kept as one array per field of the ways of each set.
 #[derive(Clone, Debug)]
 pub struct ICache {
-    sets: Vec<Way>,
-    ways: usize,
+    /// Tag of each way ([`INVALID`] if the way holds nothing).
+    tag: Vec<[u32; WAYS]>,
+    /// Cycle at which each way's data is present.
+    ready: Vec<[u64; WAYS]>,
+    /// Last use of each way, for LRU.
+    used: Vec<[u64; WAYS]>,
     line_shift: u32,
     set_mask: u32,
     refill: u64,
@@ -38,13 +38,15 @@ pub struct Lookup {
 }
 
 impl ICache {
-    pub fn new(bytes: u32, ways: u32, line: u32, refill: u64) -> ICache {
-        let sets = bytes / line / ways;
+    /// A cache of `bytes` in lines of `line` bytes ([`WAYS`] ways), refilled in `refill` cycles.
+    pub fn new(bytes: u32, line: u32, refill: u64) -> ICache {
+        let sets = (bytes / line / WAYS as u32) as usize;
         ICache {
-            sets: vec![Way::default(); (sets * ways) as usize],
-            ways: ways as usize,
+            tag: vec![[INVALID; WAYS]; sets],
+            ready: vec![[0; WAYS]; sets],
+            used: vec![[0; WAYS]; sets],
             line_shift: line.trailing_zeros(),
-            set_mask: sets - 1,
+            set_mask: sets as u32 - 1,
             refill,
             tick: 0,
         }
@@ -57,28 +59,27 @@ impl ICache {
     }
 
     /// Fetch from line `line` at cycle `t`.
+    #[inline]
     pub fn fetch(&mut self, line: u32, t: u64) -> Lookup {
         self.tick += 1;
-        let set = (line & self.set_mask) as usize * self.ways;
+        let set = (line & self.set_mask) as usize;
         let tag = line >> self.set_mask.count_ones();
-        let ways = &mut self.sets[set..set + self.ways];
-        if let Some(w) = ways.iter_mut().find(|w| w.valid && w.tag == tag) {
-            w.used = self.tick;
+        let tags = &mut self.tag[set];
+        if let Some(w) = (0..WAYS).find(|&w| tags[w] == tag) {
+            self.used[set][w] = self.tick;
             return Lookup {
-                ready: t.max(w.ready),
+                ready: t.max(self.ready[set][w]),
                 miss: false,
             };
         }
-        let victim = ways
-            .iter_mut()
-            .min_by_key(|w| (w.valid, w.used))
+        // Victim: an invalid way if any, else the least recently used (the first on ties).
+        let used = &self.used[set];
+        let victim = (0..WAYS)
+            .min_by_key(|&w| (tags[w] != INVALID, used[w]))
             .expect("at least one way");
-        *victim = Way {
-            tag,
-            valid: true,
-            ready: t + self.refill,
-            used: self.tick,
-        };
+        tags[victim] = tag;
+        self.ready[set][victim] = t + self.refill;
+        self.used[set][victim] = self.tick;
         Lookup {
             ready: t + self.refill,
             miss: true,
@@ -87,7 +88,7 @@ impl ICache {
 
     /// Drop every line (the icache-control flush register).
     pub fn flush(&mut self) {
-        self.sets.iter_mut().for_each(|w| w.valid = false);
+        self.tag.fill([INVALID; WAYS]);
     }
 }
 
@@ -97,7 +98,7 @@ mod tests {
 
     #[test]
     fn hit_miss_and_lru() {
-        let mut c = ICache::new(4096, 4, 16, 19);
+        let mut c = ICache::new(4096, 16, 19);
         let l = c.line(0x1c01_0000);
         assert_eq!(
             c.fetch(l, 100),
@@ -131,7 +132,7 @@ mod tests {
 
     #[test]
     fn loop_larger_than_cache_always_misses() {
-        let mut c = ICache::new(4096, 4, 16, 19);
+        let mut c = ICache::new(4096, 16, 19);
         // 8 KiB of straight-line code, twice: every line misses both times (LRU thrashing).
         let mut misses = 0;
         for _ in 0..2 {
@@ -141,7 +142,7 @@ mod tests {
         }
         assert_eq!(misses, 1024);
         // 2 KiB loop: misses only the first time.
-        let mut c = ICache::new(4096, 4, 16, 19);
+        let mut c = ICache::new(4096, 16, 19);
         let mut misses = 0;
         for _ in 0..3 {
             for line in 0..128 {

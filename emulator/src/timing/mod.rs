@@ -137,12 +137,7 @@ impl Units {
             l2_port: Banks::new(1, 1),
             fpu: Banks::new(cl::FPU_INSTANCES as usize, cl::FPU_OCCUPANCY),
             fdiv: Banks::new(1, 0),
-            icache: ICache::new(
-                cl::ICACHE_BYTES,
-                cl::ICACHE_WAYS,
-                cl::ICACHE_LINE,
-                cl::ICACHE_REFILL,
-            ),
+            icache: ICache::new(cl::ICACHE_BYTES, cl::ICACHE_LINE, cl::ICACHE_REFILL),
         }
     }
 
@@ -452,20 +447,28 @@ impl CoreTiming {
         mut t: u64,
         k: &mut Counters,
     ) -> u64 {
-        for a in [pc, pc + len as u32 - 1] {
-            let line = icache.line(a);
-            if line == self.fetch_line {
-                continue;
-            }
-            let l = icache.fetch(line, t);
-            if l.miss {
-                k.icache_misses += 1;
-            }
-            k.icache_stall += l.ready - t;
-            t = l.ready;
-            self.fetch_line = line;
+        // Usually one line; a 32-bit instruction across a line boundary needs the next one too.
+        let (first, last) = (icache.line(pc), icache.line(pc + len as u32 - 1));
+        if first != self.fetch_line {
+            t = self.fetch_line_at(icache, first, t, k);
+        }
+        if last != first {
+            t = self.fetch_line_at(icache, last, t, k);
         }
         t
+    }
+}
+
+impl CoreTiming {
+    /// Fetch line `line` through the instruction cache at cycle `t`; it becomes the core's
+    /// current fetch line. Returns the cycle its bytes are available.
+    #[inline(always)]
+    fn fetch_line_at(&mut self, icache: &mut ICache, line: u32, t: u64, k: &mut Counters) -> u64 {
+        let l = icache.fetch(line, t);
+        k.icache_misses += l.miss as u64;
+        k.icache_stall += l.ready - t;
+        self.fetch_line = line;
+        l.ready
     }
 }
 
