@@ -399,11 +399,7 @@ impl Machine {
                 let clock = &mut clock[..n];
                 let cores = &mut cores[..n];
                 // The scheduler's keys; within this loop only the running core's changes.
-                let mut keys = [u64::MAX; scheduler::MAX_CORES];
-                let keys = &mut keys[..n];
-                for (k, key) in keys.iter_mut().enumerate() {
-                    *key = scheduler::awake_key(clock[k], asleep[k]);
-                }
+                let mut keys = scheduler::Doubled::new(clock, asleep);
                 // One turn per iteration: switching cores stays inside this loop.
                 'turn: loop {
                     let h = &mut harts[c];
@@ -497,7 +493,7 @@ impl Machine {
                         }
                     };
                     clock[c] = now;
-                    keys[c] = now;
+                    keys.set(c, now);
                     h.cycle = now;
                     if !matches!(exit, Exit::Yield) {
                         break exit;
@@ -506,7 +502,7 @@ impl Machine {
                     if bus.dma.active() || rescan {
                         break exit;
                     }
-                    let Some(ch) = scheduler::pick_keys(keys, *rr) else {
+                    let Some(ch) = keys.pick(*rr) else {
                         break exit;
                     };
                     if ch.clock > max_cycles {

@@ -74,6 +74,66 @@ pub fn pick_keys(keys: &[u64], rr: usize) -> Option<Choice> {
     })
 }
 
+/// Keys stored twice in a row (`keys[k] == keys[k + n]` for `k < n`), so that the rotation from
+/// any round-robin position is one contiguous window; for the cluster's core counts the window has
+/// a length known at build time and the pass is unrolled.
+#[derive(Clone, Debug)]
+pub struct Doubled {
+    keys: [u64; 2 * MAX_CORES],
+    n: usize,
+}
+
+impl Doubled {
+    /// The keys of `clock.len()` cores (at most [`MAX_CORES`]).
+    #[inline(always)]
+    pub fn new(clock: &[u64], asleep: &[bool]) -> Doubled {
+        let n = clock.len().min(MAX_CORES);
+        let mut d = Doubled {
+            keys: [u64::MAX; 2 * MAX_CORES],
+            n,
+        };
+        for k in 0..n {
+            d.set(k, awake_key(clock[k], asleep[k]));
+        }
+        d
+    }
+
+    /// Core `c`'s key is now `key`.
+    #[inline(always)]
+    pub fn set(&mut self, c: usize, key: u64) {
+        self.keys[c] = key;
+        self.keys[c + self.n] = key;
+    }
+
+    /// The same choice as [`pick_keys`].
+    #[inline(always)]
+    pub fn pick(&self, rr: usize) -> Option<Choice> {
+        let n = self.n;
+        match n {
+            9 => self.window::<9>(rr),
+            8 => self.window::<8>(rr),
+            _ => pick_keys(&self.keys[..n], rr),
+        }
+    }
+
+    #[inline(always)]
+    fn window<const N: usize>(&self, rr: usize) -> Option<Choice> {
+        let w: &[u64; N] = self.keys[rr..rr + N].try_into().expect("N keys");
+        let (mut lo, mut hi, mut at) = (u64::MAX, u64::MAX, usize::MAX);
+        for (i, &t) in w.iter().enumerate() {
+            let less = t < lo;
+            hi = if less { lo } else { hi.min(t) };
+            at = if less { i } else { at };
+            lo = if less { t } else { lo };
+        }
+        (at != usize::MAX).then_some(Choice {
+            core: if rr + at >= N { rr + at - N } else { rr + at },
+            clock: lo,
+            second: hi,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -121,6 +181,32 @@ mod tests {
                 reference(&clock, &asleep, rr),
                 "{clock:?} {asleep:?} {rr}"
             );
+        }
+    }
+
+    #[test]
+    fn the_doubled_keys_agree_with_pick() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        for _ in 0..5_000 {
+            let n = 1 + (next() % 9) as usize;
+            let mut clock: Vec<u64> = (0..n).map(|_| 1000 + next() % 4).collect();
+            let asleep: Vec<bool> = (0..n).map(|_| next() % 4 == 0).collect();
+            let mut d = Doubled::new(&clock, &asleep);
+            let mut rr = (next() % n as u64) as usize;
+            for _ in 0..20 {
+                let expect = pick(&clock, &asleep, rr);
+                assert_eq!(d.pick(rr), expect, "{clock:?} {asleep:?} {rr}");
+                let Some(ch) = expect else { break };
+                clock[ch.core] += next() % 4;
+                d.set(ch.core, clock[ch.core]);
+                rr = (ch.core + 1) % n;
+            }
         }
     }
 
