@@ -82,9 +82,34 @@ pub struct Machine {
     /// Register (scoreboard numbering, 0 = none) that receives the value of the load a core
     /// sleeps in, when it wakes.
     pending: Vec<u8>,
-    /// Per core, where the fast timed loop left it: (pc, decode-cache position), so a core
-    /// switch needs no decode-cache lookup.
-    cursor: Vec<Option<(u32, usize, usize)>>,
+    /// Per core, where the fast timed loop left it: pc, decode-cache page and slot packed by
+    /// [`Cursor`], so a core switch needs no decode-cache lookup.
+    cursor: Vec<Cursor>,
+}
+
+/// Where a core's next instruction is in the decode cache: its pc (high 32 bits), page (21 bits)
+/// and slot (11 bits) in one word.
+#[derive(Clone, Copy, Debug)]
+struct Cursor(u64);
+
+impl Cursor {
+    /// No position (an odd pc, which no instruction has).
+    const NONE: Cursor = Cursor(u64::MAX);
+
+    #[inline(always)]
+    fn new(pc: u32, page: usize, slot: usize) -> Cursor {
+        debug_assert!(page < 1 << 21 && slot < SLOTS);
+        Cursor((pc as u64) << 32 | (page as u64) << 11 | slot as u64)
+    }
+
+    /// The (page, slot) if the cursor is at `pc`.
+    #[inline(always)]
+    fn at(self, pc: u32) -> Option<(usize, usize)> {
+        ((self.0 >> 32) as u32 == pc).then_some((
+            ((self.0 >> 11) & ((1 << 21) - 1)) as usize,
+            (self.0 & 0x7ff) as usize,
+        ))
+    }
 }
 
 /// What one instruction step ended with.
@@ -114,7 +139,7 @@ impl Machine {
             dma_turn: false,
             rescan: false,
             pending: vec![0; cores as usize],
-            cursor: vec![None; cores as usize],
+            cursor: vec![Cursor::NONE; cores as usize],
         })
     }
 
@@ -411,10 +436,7 @@ impl Machine {
                     // limits apply from the second one on.
                     let (mut lim, mut lim_ahead) = (u64::MAX, u64::MAX);
                     let limit_ahead = limit.saturating_add(RUN_AHEAD);
-                    let mut pos = match cursor[c] {
-                        Some((pc, p, s)) if pc == h.pc => Some((p, s)),
-                        _ => None,
-                    };
+                    let mut pos = cursor[c].at(h.pc);
                     let exit = 'page: loop {
                         let (p, mut s) = match pos.take() {
                             Some(ps) => ps,
@@ -439,7 +461,7 @@ impl Machine {
                             // on, and only for a bounded stretch (a core spinning in `j .` must
                             // yield).
                             if now >= lim && (now >= lim_ahead || core.touches_shared(pc, inst)) {
-                                cursor[c] = Some((pc, p, s));
+                                cursor[c] = Cursor::new(pc, p, s);
                                 break 'page Exit::Yield;
                             }
                             h.cycle = now;
