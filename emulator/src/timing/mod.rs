@@ -48,8 +48,10 @@ enum Producer {
 /// Timing state of one core.
 #[derive(Clone, Debug)]
 pub struct CoreTiming {
-    ready: [u64; 64],
-    producer: [Producer; 64],
+    /// Cycle each register's value is ready, by scoreboard number (x0-x31, then f0-f31; indexed
+    /// by a `u8`, so the upper entries exist only to need no bounds check).
+    ready: [u64; 256],
+    producer: [Producer; 256],
     prev_dst: [u8; 2],
     fetch_line: u32,
 }
@@ -57,8 +59,8 @@ pub struct CoreTiming {
 impl CoreTiming {
     fn new() -> CoreTiming {
         CoreTiming {
-            ready: [0; 64],
-            producer: [Producer::Alu; 64],
+            ready: [0; 256],
+            producer: [Producer::Alu; 256],
             prev_dst: [0; 2],
             fetch_line: u32::MAX,
         }
@@ -264,7 +266,7 @@ impl CoreTiming {
         };
         // Operands: the instruction waits for its latest source (register 0, the "no register"
         // of the usage lists, is never written, so it is always ready).
-        let [s0, s1, s2] = inst.regs.src.map(|s| self.ready[s as usize & 63]);
+        let [s0, s1, s2] = inst.regs.src.map(|s| self.ready[s as usize]);
         let issue = t.max(s0).max(s1).max(s2);
         let wait = issue - t;
         // The wait is counted by what produced the first source that was that late.
@@ -272,7 +274,7 @@ impl CoreTiming {
             Producer::Alu
         } else {
             let r = inst.regs.src[[s0, s1, s2].iter().position(|&r| r == issue).unwrap_or(0)];
-            self.producer[r as usize & 63]
+            self.producer[r as usize]
         };
         match late {
             Producer::Load => k.load_stall += wait,
@@ -386,13 +388,13 @@ impl CoreTiming {
         };
         let [d0, d1] = inst.regs.dst;
         if d0 != 0 {
-            self.ready[d0 as usize & 63] = result;
-            self.producer[d0 as usize & 63] = producer;
+            self.ready[d0 as usize] = result;
+            self.producer[d0 as usize] = producer;
         }
         if d1 != 0 {
             // The address write-back of a post-increment access comes from the ALU.
-            self.ready[d1 as usize & 63] = second.max(issue + 1);
-            self.producer[d1 as usize & 63] = Producer::Alu;
+            self.ready[d1 as usize] = second.max(issue + 1);
+            self.producer[d1 as usize] = Producer::Alu;
         }
         self.prev_dst = inst.regs.dst;
         *clock = next;
