@@ -434,8 +434,9 @@ impl CoreTiming {
                 | Class::Csr
         );
         let line = self.fetch_line;
-        let new_line = pc >> 4 != line || (pc + inst.len as u32 - 1) >> 4 != line;
-        shared_class || (new_line && pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE)
+        let in_l2 = pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE;
+        shared_class
+            || (in_l2 && (pc >> 4 != line || (pc + inst.len as u32 - 1) >> 4 != line))
     }
 
     /// Instruction fetch of code in L2 at cycle `t`, through the instruction cache. Returns the
