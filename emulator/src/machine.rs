@@ -471,35 +471,49 @@ impl Machine {
                             } else {
                                 0
                             };
-                            // Where the next instruction is on this page, if it is.
-                            let (taken, here) = match (inst.exec)(h, inst, bus) {
-                                Next::Seq | Next::Sleep => {
-                                    h.pc = pc.wrapping_add(inst.len as u32);
-                                    s += inst.len as usize / 2;
-                                    (false, s < SLOTS)
+                            let next = (inst.exec)(h, inst, bus);
+                            if let Next::Seq | Next::Sleep = next {
+                                // Straight on: the common case, accounted with `taken` known.
+                                h.instret += 1;
+                                h.pc = pc.wrapping_add(inst.len as u32);
+                                s += inst.len as usize / 2;
+                                let ex = Executed {
+                                    pc,
+                                    retired: true,
+                                    taken: false,
+                                    misaligned_target: false,
+                                    access: Some(bus.last_access),
+                                    divisor,
+                                };
+                                core.account(units, &mut now, c, inst, &ex, &mut h.counters);
+                                (lim, lim_ahead) = (limit, limit_ahead);
+                                if bus.attention() {
+                                    break 'page Exit::Attend(inst.regs.dst[0]);
                                 }
-                                Next::Jump(t) => {
-                                    h.pc = t;
-                                    s = ((t >> 1) as usize) & (SLOTS - 1);
-                                    (true, DecodeCache::same_page(pc, p, t).is_some())
+                                if s >= SLOTS {
+                                    continue 'page;
                                 }
-                                Next::Trap(_) => {
-                                    // Undo nothing: the general path's handler takes the trap.
-                                    h.pc = pc;
-                                    break 'page Exit::Slow;
-                                }
+                                continue;
+                            }
+                            let Next::Jump(t) = next else {
+                                // A trap: undo nothing, the general path's handler takes it.
+                                h.pc = pc;
+                                break 'page Exit::Slow;
                             };
                             h.instret += 1;
+                            h.pc = t;
+                            s = ((t >> 1) as usize) & (SLOTS - 1);
+                            // Where the next instruction is on this page, if it is.
+                            let here = DecodeCache::same_page(pc, p, t).is_some();
                             let ex = Executed {
                                 pc,
                                 retired: true,
-                                taken,
-                                misaligned_target: taken
-                                    && h.pc & 2 != 0
+                                taken: true,
+                                misaligned_target: t & 2 != 0
                                     && if here && page[s].len != 0 {
                                         page[s].len == 4
                                     } else {
-                                        bus.fetch(h.pc).is_ok_and(|w| w & 3 == 3)
+                                        bus.fetch(t).is_ok_and(|w| w & 3 == 3)
                                     },
                                 access: Some(bus.last_access),
                                 divisor,

@@ -435,8 +435,7 @@ impl CoreTiming {
         );
         let line = self.fetch_line;
         let in_l2 = pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE;
-        shared_class
-            || (in_l2 && (pc >> 4 != line || (pc + inst.len as u32 - 1) >> 4 != line))
+        shared_class || (in_l2 && (pc >> 4 != line || (pc + inst.len as u32 - 1) >> 4 != line))
     }
 
     /// Instruction fetch of code in L2 at cycle `t`, through the instruction cache. Returns the
