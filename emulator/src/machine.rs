@@ -482,10 +482,18 @@ impl Machine {
                                     retired: true,
                                     taken: false,
                                     misaligned_target: false,
-                                    access: Some(bus.last_access),
+                                    access: None,
                                     divisor,
                                 };
-                                core.account(units, &mut now, c, inst, &ex, &mut h.counters);
+                                core.account(
+                                    units,
+                                    &mut now,
+                                    c,
+                                    inst,
+                                    &ex,
+                                    || bus.last_access,
+                                    &mut h.counters,
+                                );
                                 (lim, lim_ahead) = (limit, limit_ahead);
                                 if bus.attention() {
                                     break 'page Exit::Attend(inst.regs.dst[0]);
@@ -515,10 +523,18 @@ impl Machine {
                                     } else {
                                         bus.fetch(t).is_ok_and(|w| w & 3 == 3)
                                     },
-                                access: Some(bus.last_access),
+                                access: None,
                                 divisor,
                             };
-                            core.account(units, &mut now, c, inst, &ex, &mut h.counters);
+                            core.account(
+                                units,
+                                &mut now,
+                                c,
+                                inst,
+                                &ex,
+                                || bus.last_access,
+                                &mut h.counters,
+                            );
                             (lim, lim_ahead) = (limit, limit_ahead);
                             if bus.attention() {
                                 break 'page Exit::Attend(inst.regs.dst[0]);

@@ -199,7 +199,9 @@ impl ClusterTiming {
     /// records in [`ClusterTiming::last`] when it issued and why it waited (for timing traces).
     #[inline(always)]
     pub fn account(&mut self, c: usize, inst: &Inst, ex: &Executed, k: &mut Counters) {
-        let issued = self.cores[c].account(&mut self.units, &mut self.clock[c], c, inst, ex, k);
+        let access = || ex.access.unwrap_or((0, 4));
+        let issued =
+            self.cores[c].account(&mut self.units, &mut self.clock[c], c, inst, ex, access, k);
         if self.trace {
             self.last = issued;
         }
@@ -238,9 +240,11 @@ impl ClusterTiming {
 impl CoreTiming {
     /// Account one executed instruction of this core (core `c` of the cluster) whose clock is
     /// `clock`: issue it against the scoreboard and the shared `units`, advance `clock` to the
-    /// earliest issue of the next instruction, count stalls in `k`. Returns when it issued and
-    /// why it waited (for timing traces).
+    /// earliest issue of the next instruction, count stalls in `k`. `access` gives the memory
+    /// access of a load or store (read only for those). Returns when it issued and why it waited
+    /// (for timing traces).
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     pub fn account(
         &mut self,
         units: &mut Units,
@@ -248,6 +252,7 @@ impl CoreTiming {
         c: usize,
         inst: &Inst,
         ex: &Executed,
+        access: impl FnOnce() -> (u32, u32),
         k: &mut Counters,
     ) -> Issued {
         let start = *clock;
@@ -336,7 +341,7 @@ impl CoreTiming {
                 (jump(pl::JUMP + extra, k), issue + 1, Producer::Alu, 0)
             }
             Class::Load | Class::Store | Class::Amo | Class::EventLoad => {
-                let (addr, size) = ex.access.unwrap_or((0, 4));
+                let (addr, size) = access();
                 if inst.class == Class::Store {
                     k.stores += 1;
                 } else {
