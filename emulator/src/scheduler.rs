@@ -81,6 +81,10 @@ pub fn pick_keys(keys: &[u64], rr: usize) -> Option<Choice> {
 pub struct Doubled {
     keys: [u64; 2 * MAX_CORES],
     n: usize,
+    /// From the last pick: its `second`, and how many cores other than the chosen one have that
+    /// key (0: no shortcut for the next pick).
+    second: u64,
+    ties: u32,
 }
 
 impl Doubled {
@@ -91,6 +95,8 @@ impl Doubled {
         let mut d = Doubled {
             keys: [u64::MAX; 2 * MAX_CORES],
             n,
+            second: u64::MAX,
+            ties: 0,
         };
         for k in 0..n {
             d.set(k, awake_key(clock[k], asleep[k]));
@@ -105,15 +111,50 @@ impl Doubled {
         self.keys[c + self.n] = key;
     }
 
-    /// The same choice as [`pick_keys`].
+    /// The same choice as [`pick_keys`]. Between two picks only the core chosen by the first may
+    /// change its key (with `rr` the position after it), as in the machine's turns.
+    ///
+    /// Shortcut: the chosen core ran until its key reached the old `second`, the lowest of the
+    /// others. If other cores tie at that key and the first core in rotating order is one of them,
+    /// it is the choice; it is the only one the pass would not need to look at when another tied
+    /// core stays behind (then `second` is the same key). Cores in lockstep on SPMD code take
+    /// this path on most switches.
     #[inline(always)]
-    pub fn pick(&self, rr: usize) -> Option<Choice> {
+    pub fn pick(&mut self, rr: usize) -> Option<Choice> {
         let n = self.n;
-        match n {
+        let m = self.second;
+        if self.ties > 0 && self.keys[rr] == m {
+            // The core that ran is the one before `rr`; its key is at `rr + n - 1` of the doubled
+            // keys.
+            let ran = self.keys[rr + n - 1];
+            if ran >= m {
+                let ties = self.ties - 1 + (ran == m) as u32;
+                if ties > 0 {
+                    self.ties = ties;
+                    return Some(Choice {
+                        core: rr,
+                        clock: m,
+                        second: m,
+                    });
+                }
+            }
+        }
+        let ch = match n {
             9 => self.window::<9>(rr),
             8 => self.window::<8>(rr),
             _ => pick_keys(&self.keys[..n], rr),
+        };
+        self.ties = 0;
+        if let Some(c) = ch {
+            if c.second != u64::MAX {
+                // Cores other than the chosen one at `second` (the chosen one is among the keys
+                // equal to it when its own key ties).
+                let eq = self.keys[..n].iter().filter(|&&k| k == c.second).count() as u32;
+                self.ties = eq - (c.clock == c.second) as u32;
+                self.second = c.second;
+            }
         }
+        ch
     }
 
     #[inline(always)]
