@@ -5,7 +5,8 @@
 //!
 //! Pages are found through a flat index by page number (a lazily zeroed 4 MiB table); index 0 is
 //! a page of empty slots shared by every page that holds no decoded code, so a lookup is two array
-//! accesses and one test.
+//! accesses and one test. The pages lie end to end in one array, so a slot's address follows from
+//! its page index by arithmetic (no pointer to load when a core switch resumes a core).
 
 use crate::isa::{self, cause, Exception, Inst};
 use crate::memory::Bus;
@@ -14,13 +15,12 @@ const PAGE_SHIFT: u32 = 12;
 /// Instruction slots per page (one per halfword).
 pub const SLOTS: usize = 1 << (PAGE_SHIFT - 1);
 
-type Page = Box<[Inst; SLOTS]>;
-
 /// Decoded instructions by address (one slot per halfword).
 pub struct DecodeCache {
     /// Page number -> index in `pages` (0: the shared empty page).
     index: Vec<u32>,
-    pages: Vec<Page>,
+    /// Page `p` is `slots[p * SLOTS..(p + 1) * SLOTS]`.
+    slots: Vec<Inst>,
 }
 
 impl Default for DecodeCache {
@@ -33,7 +33,7 @@ impl DecodeCache {
     pub fn new() -> DecodeCache {
         DecodeCache {
             index: vec![0; 1 << (32 - PAGE_SHIFT)],
-            pages: vec![Box::new([Inst::EMPTY; SLOTS])],
+            slots: vec![Inst::EMPTY; SLOTS],
         }
     }
 
@@ -43,8 +43,8 @@ impl DecodeCache {
     pub fn get(&mut self, pc: u32, bus: &mut Bus) -> Result<&Inst, Exception> {
         let p = self.index[(pc >> PAGE_SHIFT) as usize] as usize;
         let slot = ((pc >> 1) as usize) & (SLOTS - 1);
-        if self.pages[p][slot].len != 0 {
-            return Ok(&self.pages[p][slot]);
+        if self.slots[p * SLOTS + slot].len != 0 {
+            return Ok(&self.slots[p * SLOTS + slot]);
         }
         self.fill(pc, bus)
     }
@@ -55,7 +55,7 @@ impl DecodeCache {
     pub fn position(&mut self, pc: u32, bus: &mut Bus) -> Result<(usize, usize), Exception> {
         let slot = ((pc >> 1) as usize) & (SLOTS - 1);
         let p = self.index[(pc >> PAGE_SHIFT) as usize] as usize;
-        if self.pages[p][slot].len != 0 {
+        if self.slots[p * SLOTS + slot].len != 0 {
             return Ok((p, slot));
         }
         self.fill(pc, bus)?;
@@ -74,13 +74,15 @@ impl DecodeCache {
     /// is decoded or a store invalidated them).
     #[inline(always)]
     pub fn page(&self, page: usize) -> &[Inst; SLOTS] {
-        &self.pages[page]
+        self.slots[page * SLOTS..(page + 1) * SLOTS]
+            .try_into()
+            .expect("a whole page")
     }
 
     /// The slot at a position from [`DecodeCache::position`] (empty if it was invalidated).
     #[inline(always)]
     pub fn at(&self, page: usize, slot: usize) -> &Inst {
-        &self.pages[page][slot]
+        &self.slots[page * SLOTS + slot]
     }
 
     #[cold]
@@ -97,10 +99,11 @@ impl DecodeCache {
         bus.mark_code(pc.wrapping_add(inst.len as u32 - 1));
         let page = (pc >> PAGE_SHIFT) as usize;
         if self.index[page] == 0 {
-            self.index[page] = self.pages.len() as u32;
-            self.pages.push(Box::new([Inst::EMPTY; SLOTS]));
+            self.index[page] = (self.slots.len() / SLOTS) as u32;
+            self.slots.resize(self.slots.len() + SLOTS, Inst::EMPTY);
         }
-        let slot = &mut self.pages[self.index[page] as usize][((pc >> 1) as usize) & (SLOTS - 1)];
+        let slot = &mut self.slots
+            [self.index[page] as usize * SLOTS + (((pc >> 1) as usize) & (SLOTS - 1))];
         *slot = inst;
         Ok(slot)
     }
@@ -112,7 +115,7 @@ impl DecodeCache {
         for a in (0..4).map(|k| start.wrapping_add(2 * k)) {
             let p = self.index[(a >> PAGE_SHIFT) as usize] as usize;
             if p != 0 {
-                self.pages[p][((a >> 1) as usize) & (SLOTS - 1)] = Inst::EMPTY;
+                self.slots[p * SLOTS + (((a >> 1) as usize) & (SLOTS - 1))] = Inst::EMPTY;
             }
         }
     }
