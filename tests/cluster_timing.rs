@@ -62,6 +62,8 @@ fn run_logged(elf: &std::path::Path, cores: u32, logs: bool) -> (Outcome, Vec<St
     }
     let o = m.run(None);
     assert!(o.exit.success(), "{}", o.exit);
+    // The scheduler delivers every request to the shared units in time order.
+    assert_eq!(o.late_requests, 0, "requests out of time order");
     let mut log = m.bus.eu.log.take().unwrap_or_default();
     log.extend(m.bus.dma.log.take().unwrap_or_default());
     log.sort_by_key(|l| l[1..l.find(']').unwrap()].parse::<u64>().unwrap());
@@ -314,6 +316,57 @@ RVTEST_DATA_BEGIN
         (128..=128 + 8).contains(&small),
         "2 KiB loop: {small} misses"
     );
+}
+
+#[test]
+fn requests_after_operand_waits_and_fetches_arrive_in_time_order() {
+    // Cores 0-3 divide (the shared divider, 14 cycles) and add the quotient, so their fadd
+    // issues well after their clock; cores 4-7 start a little later and add all the time, on
+    // the same FPU instances (core i uses i % 4). An fadd waiting for its quotient must not reach
+    // its instance before the other core's earlier fadds: `run` checks that every shared unit
+    // saw its requests in time order. With the code in L2, requests that follow an
+    // instruction-cache refill are checked too.
+    let setup = "li t1, 0x3f800000\n    fmv.w.x fa1, t1\n    fmv.w.x fa2, t1";
+    let body = format!(
+        "    li t2, 4\n    blt s1, t2, 5f\n{}{}    j 6f\n5:\n{}6:",
+        repeat("nop", 6),
+        repeat("fadd.s fa3, fa1, fa2", 64),
+        repeat("fdiv.s fa0, fa1, fa2\n    fadd.s fa3, fa0, fa1", 16),
+    );
+    for (name, script) in [("fpu_wait", "link.ld"), ("fpu_wait_l2", "link_l2.ld")] {
+        let elf = assemble_linked(name, &team_program(8, setup, &body), ATTRS, script);
+        let o = run(&elf, 8);
+        let waits: u64 = o.cores[..4].iter().map(|c| c.counters.fpu_stall).sum();
+        assert!(waits > 0, "{name}: the fadds wait for their quotients");
+    }
+}
+
+#[test]
+fn misaligned_second_accesses_are_reported_when_late() {
+    // A misaligned word load that crosses a word is two accesses, the second after the first is
+    // granted; with 8 cores on the same banks the second can come after another core's request.
+    // The run must say so (the `model check:` line) rather than hide it.
+    let body = repeat("lw a0, 2(s2)", 32);
+    let elf = assemble("misaligned_late", &team_program(8, "", &body), ATTRS);
+    let out = common::mclsim(&["run", elf.to_str().unwrap(), "--cores", "8", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let late = v["late_requests"].as_u64().unwrap();
+    assert!(late > 0, "{v}");
+    let out = common::mclsim(&["run", elf.to_str().unwrap(), "--cores", "8"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains(&format!(
+            "model check: {late} requests reached a shared unit out of time order"
+        )),
+        "{text}"
+    );
+    // The same loads aligned: every request in time order.
+    let aligned = assemble(
+        "aligned_on_time",
+        &team_program(8, "", &repeat("lw a0, 4(s2)", 32)),
+        ATTRS,
+    );
+    assert_eq!(run(&aligned, 8).late_requests, 0);
 }
 
 #[test]

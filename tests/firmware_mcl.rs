@@ -119,6 +119,11 @@ fn check_bit_exact(cfg: &RunConfig, inp: &Inputs) -> EmulatedRun {
         cfg.draw
     );
     let emu = run_emulated(cfg, inp).unwrap_or_else(|e| panic!("{what}: {e}"));
+    // The timing model delivered every shared-unit request in time order.
+    assert_eq!(
+        emu.outcome.late_requests, 0,
+        "{what}: requests out of time order"
+    );
     // The reference runs on one core with the other split: the kernels are partition-invariant.
     let one = RunConfig {
         cores: 1,

@@ -7,12 +7,16 @@
 //! that want one core to run park the others (for example in `wfi` or an event-unit wait). On
 //! GAP9, core 8 is the cluster controller and cores 0-7 the workers.
 //!
-//! Scheduling (timing model): one deterministic scheduler always steps the awake core whose local
-//! clock is lowest, so shared resources see requests in time order; among cores at the same cycle
-//! the order rotates, which plays the round-robin arbiters. A core runs on while its clock stays
-//! below every other core's, and until an access needs the bus's attention (an event-unit or DMA
-//! access, a marker): that may wake cores or queue DMA beats at earlier cycles, so the scheduler
-//! picks again. A sleeping core costs no host time and resumes at the cycle its event arrives.
+//! Scheduling (timing model): one deterministic scheduler always steps the awake core whose next
+//! request to a shared resource comes first, so shared resources see requests in time order; among
+//! cores at the same cycle the order rotates, which plays the round-robin arbiters. A core's time
+//! is its clock, or later when it stopped before an instruction that waits for its operands or for
+//! an instruction-cache refill before its request (`ClusterTiming::key`). A core runs on while its
+//! requests come before every other core's time, and until an access needs the bus's attention
+//! (an event-unit or DMA access, a marker): that may wake cores or queue DMA beats at earlier
+//! cycles, so the scheduler picks again. The shared units count any request that still arrives
+//! out of order (`Outcome::late_requests`). A sleeping core costs no host time and resumes at the
+//! cycle its event arrives.
 //!
 //! Functional mode (`Config::timing = false`) skips the timing model: one cycle per instruction,
 //! cores take turns a quantum of instructions at a time, deterministic as well.
@@ -177,6 +181,7 @@ impl Machine {
             regions: self.profile.rows(),
             console: std::mem::take(&mut self.bus.console),
             timed: self.timing.is_some(),
+            late_requests: self.timing.as_ref().map_or(0, |t| t.units.late_requests()),
         }
     }
 
@@ -319,13 +324,10 @@ impl Machine {
     fn run_timed(&mut self, trace: &mut Option<&mut Tracer>) -> Exit {
         let n = self.harts.len();
         loop {
-            // Pick the awake core with the lowest clock (ties: rotating order), and the lowest
-            // clock among the others.
-            let choice = scheduler::pick(
-                &self.timing.as_ref().expect("timing mode").clock[..n],
-                &self.asleep[..n],
-                self.rr,
-            );
+            // Pick the awake core with the earliest time (ties: rotating order), and the earliest
+            // time among the others.
+            let t = self.timing.as_ref().expect("timing mode");
+            let choice = scheduler::pick(&t.clock[..n], &t.key[..n], &self.asleep[..n], self.rr);
             let mut second = choice.map_or(u64::MAX, |ch| ch.second);
             let best = choice.map(|ch| (ch.clock, 0usize, ch.core));
             if let Some(tb) = self.bus.dma.next_beat() {
@@ -363,7 +365,16 @@ impl Machine {
                 }
                 continue;
             }
+            // The same rule as the fast loop: an instruction whose first shared request comes
+            // at or after `second` waits, except one at the cycle the core won the pick.
+            let won = {
+                let t = self.timing.as_ref().expect("timing mode");
+                t.clock[c].max(t.key[c]).saturating_add(1)
+            };
             loop {
+                if self.gate(c, second.max(won)) {
+                    break;
+                }
                 let step = self.step_timed(c, trace);
                 match step {
                     Step::Ran => {}
@@ -386,11 +397,12 @@ impl Machine {
         }
     }
 
-    /// Timing mode, no trace: run core `c` for at least one instruction and then while its clock
-    /// is below `limit` — or beyond it while its instructions touch no shared resource (their
-    /// timing is the core's own, so shared resources still see every request in time order) —
-    /// in a tight loop over split borrows; system instructions, traps and bus attention take the
-    /// general step.
+    /// Timing mode, no trace: run core `c` while its instructions' requests to shared resources
+    /// come before `limit` (a request at the time the core won the pick goes first) — and
+    /// instructions that touch no shared resource beyond it, for a bounded stretch (their timing
+    /// is the core's own, so shared resources still see every request in time order) — in a tight
+    /// loop over split borrows; system instructions, traps and bus attention take the general
+    /// step.
     ///
     /// When the core reaches its limit and nothing changed the set of awake cores, the next core
     /// is picked right here (same rule as the general scheduler) instead of returning; the result
@@ -417,14 +429,16 @@ impl Machine {
                 let max_cycles = self.max_cycles;
                 let ClusterTiming {
                     clock,
+                    key: parked,
                     cores,
                     units,
                     ..
                 } = self.timing.as_mut().expect("timing mode");
                 let clock = &mut clock[..n];
+                let parked = &mut parked[..n];
                 let cores = &mut cores[..n];
                 // The scheduler's keys; within this loop only the running core's changes.
-                let mut keys = scheduler::Doubled::new(clock, asleep);
+                let mut keys = scheduler::Doubled::new(clock, parked, asleep);
                 // One turn per iteration: switching cores stays inside this loop.
                 'turn: loop {
                     let h = &mut harts[c];
@@ -432,11 +446,15 @@ impl Machine {
                     // The core's clock lives in a local for the turn.
                     let mut now = clock[c];
                     bus.core = c as u32;
-                    // The first instruction of a turn always runs (the core won the pick); the
-                    // limits apply from the second one on.
-                    let (mut lim, mut lim_ahead) = (u64::MAX, u64::MAX);
-                    let limit_ahead = limit.saturating_add(RUN_AHEAD);
+                    // The core won the pick at its key: a request at that cycle goes first, any
+                    // later one is tested against the limit. Later instructions of the turn
+                    // request later than the key, so one bound serves the whole turn.
+                    let won = now.max(parked[c]).saturating_add(1);
+                    let lim = limit.max(won);
+                    let lim_ahead = limit.saturating_add(RUN_AHEAD).max(won);
                     let mut pos = cursor[c].at(h.pc);
+                    // Where the core stops, the cycle of its next shared request.
+                    let mut key = 0;
                     let exit = 'page: loop {
                         let (p, mut s) = match pos.take() {
                             Some(ps) => ps,
@@ -457,13 +475,22 @@ impl Machine {
                             if inst.class == Class::System {
                                 break 'page Exit::Slow;
                             }
-                            // Past the limit, only instructions that touch nothing shared may go
-                            // on, and only for a bounded stretch (a core spinning in `j .` must
-                            // yield).
-                            if now >= lim && (now >= lim_ahead || core.touches_shared(pc, inst)) {
-                                cursor[c] = Cursor::new(pc, p, s);
-                                break 'page Exit::Yield;
-                            }
+                            // An instruction whose first shared request would come at or after the
+                            // limit waits for the other cores; others may run past the limit, but
+                            // only for a bounded stretch (a core spinning in `j .` must yield).
+                            let issue = if now >= lim_ahead {
+                                Err(now)
+                            } else {
+                                core.issue(units, &mut now, pc, inst, lim, &mut h.counters)
+                            };
+                            let issue = match issue {
+                                Ok(i) => i,
+                                Err(k) => {
+                                    key = k;
+                                    cursor[c] = Cursor::new(pc, p, s);
+                                    break 'page Exit::Yield;
+                                }
+                            };
                             h.cycle = now;
                             bus.now = now;
                             let divisor = if inst.class == Class::Div {
@@ -485,16 +512,16 @@ impl Machine {
                                     access: None,
                                     divisor,
                                 };
-                                core.account(
+                                core.complete(
                                     units,
                                     &mut now,
                                     c,
                                     inst,
                                     &ex,
+                                    issue,
                                     || bus.last_access,
                                     &mut h.counters,
                                 );
-                                (lim, lim_ahead) = (limit, limit_ahead);
                                 if bus.attention() {
                                     break 'page Exit::Attend(inst.regs.dst[0]);
                                 }
@@ -526,16 +553,16 @@ impl Machine {
                                 access: None,
                                 divisor,
                             };
-                            core.account(
+                            core.complete(
                                 units,
                                 &mut now,
                                 c,
                                 inst,
                                 &ex,
+                                issue,
                                 || bus.last_access,
                                 &mut h.counters,
                             );
-                            (lim, lim_ahead) = (limit, limit_ahead);
                             if bus.attention() {
                                 break 'page Exit::Attend(inst.regs.dst[0]);
                             }
@@ -545,7 +572,8 @@ impl Machine {
                         }
                     };
                     clock[c] = now;
-                    keys.set(c, now);
+                    parked[c] = key;
+                    keys.set(c, now.max(key));
                     h.cycle = now;
                     if !matches!(exit, Exit::Yield) {
                         break exit;
@@ -589,6 +617,13 @@ impl Machine {
             return;
         };
         let timing = self.timing.as_mut().expect("timing mode");
+        let port = timing.dma_port(b.at);
+        if port > b.at {
+            // The port is taken: the beat comes back when it is free, so that its TCDM requests
+            // reach the banks in time order with the cores'.
+            self.bus.dma.defer(port);
+            return;
+        }
         let end = timing.dma_beat(b.at, b.tcdm, b.len);
         if self.bus.dma_copy(b.tcdm, b.ext, b.len, b.to_l1).is_err() {
             self.bus.dma.rejected += 1;
@@ -642,10 +677,43 @@ impl Machine {
         self.timing.as_ref().map_or(0, |t| t.clock[c])
     }
 
+    /// Apply [`CoreTiming::issue`] to core `c`'s next instruction with limit `lim`: true if the
+    /// core stops there (its scheduler key is set). An instruction that does not decode goes on
+    /// (its step traps).
+    fn gate(&mut self, c: usize, lim: u64) -> bool {
+        let h = &mut self.harts[c];
+        let Ok(inst) = self.cache.get(h.pc, &mut self.bus) else {
+            return false;
+        };
+        let t = self.timing.as_mut().expect("timing mode");
+        let before = t.clock[c];
+        let issue = t.cores[c].issue(
+            &mut t.units,
+            &mut t.clock[c],
+            h.pc,
+            inst,
+            lim,
+            &mut h.counters,
+        );
+        // An instruction-cache refill done here is part of the next instruction's wait.
+        t.early[c] += t.clock[c] - before;
+        h.cycle = t.clock[c];
+        match issue {
+            Ok(_) => false,
+            Err(k) => {
+                t.key[c] = k;
+                true
+            }
+        }
+    }
+
     /// One instruction on core `c` with the timing model.
     #[inline(always)]
     fn step_timed(&mut self, c: usize, trace: &mut Option<&mut Tracer>) -> Step {
         let timing = self.timing.as_mut().expect("timing mode");
+        // The core runs on: it is no longer stopped before a request.
+        timing.key[c] = 0;
+        let early = std::mem::take(&mut timing.early[c]);
         let now = timing.clock[c];
         let h = &mut self.harts[c];
         h.cycle = now;
@@ -675,7 +743,12 @@ impl Machine {
         };
         h.cycle = timing.clock[c];
         if let (Some(t), Some(b)) = (trace.as_mut(), before) {
-            let issue = issued.then_some((c, timing.last));
+            let mut last = timing.last;
+            if early > 0 {
+                last.stall += early;
+                last.cause = "icache";
+            }
+            let issue = issued.then_some((c, last));
             t.instruction(&b, &self.harts[c], &mut self.bus, issue);
         }
         step

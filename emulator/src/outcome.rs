@@ -88,6 +88,10 @@ pub struct Outcome {
     pub console: Vec<u8>,
     /// The timing model ran (false: functional, one cycle per instruction).
     pub timed: bool,
+    /// Timing model self-check: requests that reached a shared unit (TCDM bank, L2, FPU,
+    /// divider) earlier than one it had already granted; 0 when the scheduler delivered every
+    /// request in time order.
+    pub late_requests: u64,
 }
 
 impl Outcome {

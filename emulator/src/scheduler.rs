@@ -1,9 +1,10 @@
 //! The timing-mode scheduler's choice: which core runs next and until when.
 //!
-//! The awake core with the lowest local clock runs; among cores at the same clock the first in
-//! rotating order from the round-robin position wins (the rotation plays the round-robin arbiters
-//! of the shared resources). The chosen core may run until its clock reaches the lowest clock of
-//! the other awake cores.
+//! The awake core with the earliest time runs (its clock, or the cycle of the shared request it
+//! stopped before, whichever is later; the keys below are those times); among cores at the same
+//! time the first in rotating order from the round-robin position wins (the rotation plays the
+//! round-robin arbiters of the shared resources). The chosen core may run until its requests reach
+//! the earliest time of the other awake cores.
 //!
 //! The choice runs at every core switch (with cores in lockstep on SPMD code, every few
 //! instructions), so it is one pass over the clocks in rotation order, from the round-robin
@@ -23,13 +24,14 @@ pub struct Choice {
 }
 
 /// Pick the next core among `clock.len()` cores from round-robin position `rr`; `None` if every
-/// core is asleep.
+/// core is asleep. A core's time is its clock, or later, `parked`, where it stopped before an
+/// instruction whose first shared request comes then.
 #[inline(always)]
-pub fn pick(clock: &[u64], asleep: &[bool], rr: usize) -> Option<Choice> {
+pub fn pick(clock: &[u64], parked: &[u64], asleep: &[bool], rr: usize) -> Option<Choice> {
     let mut keys = [u64::MAX; MAX_CORES];
     let n = clock.len().min(MAX_CORES);
     for (k, key) in keys[..n].iter_mut().enumerate() {
-        *key = awake_key(clock[k], asleep[k]);
+        *key = awake_key(clock[k].max(parked[k]), asleep[k]);
     }
     pick_keys(&keys[..n], rr)
 }
@@ -90,7 +92,7 @@ pub struct Doubled {
 impl Doubled {
     /// The keys of `clock.len()` cores (at most [`MAX_CORES`]).
     #[inline(always)]
-    pub fn new(clock: &[u64], asleep: &[bool]) -> Doubled {
+    pub fn new(clock: &[u64], parked: &[u64], asleep: &[bool]) -> Doubled {
         let n = clock.len().min(MAX_CORES);
         let mut d = Doubled {
             keys: [u64::MAX; 2 * MAX_CORES],
@@ -99,7 +101,7 @@ impl Doubled {
             ties: 0,
         };
         for k in 0..n {
-            d.set(k, awake_key(clock[k], asleep[k]));
+            d.set(k, awake_key(clock[k].max(parked[k]), asleep[k]));
         }
         d
     }
@@ -218,7 +220,7 @@ mod tests {
             let asleep: Vec<bool> = (0..n).map(|_| next() % 4 == 0).collect();
             let rr = (next() % n as u64) as usize;
             assert_eq!(
-                pick(&clock, &asleep, rr),
+                pick(&clock, &vec![0; n], &asleep, rr),
                 reference(&clock, &asleep, rr),
                 "{clock:?} {asleep:?} {rr}"
             );
@@ -238,10 +240,10 @@ mod tests {
             let n = 1 + (next() % 9) as usize;
             let mut clock: Vec<u64> = (0..n).map(|_| 1000 + next() % 4).collect();
             let asleep: Vec<bool> = (0..n).map(|_| next() % 4 == 0).collect();
-            let mut d = Doubled::new(&clock, &asleep);
+            let mut d = Doubled::new(&clock, &vec![0; n], &asleep);
             let mut rr = (next() % n as u64) as usize;
             for _ in 0..20 {
-                let expect = pick(&clock, &asleep, rr);
+                let expect = pick(&clock, &vec![0; n], &asleep, rr);
                 assert_eq!(d.pick(rr), expect, "{clock:?} {asleep:?} {rr}");
                 let Some(ch) = expect else { break };
                 clock[ch.core] += next() % 4;
@@ -254,12 +256,17 @@ mod tests {
     #[test]
     fn ties_rotate_and_all_asleep_is_none() {
         let clock = [5, 5, 5];
-        assert_eq!(pick(&clock, &[false; 3], 0).unwrap().core, 0);
-        assert_eq!(pick(&clock, &[false; 3], 1).unwrap().core, 1);
-        assert_eq!(pick(&clock, &[false; 3], 2).unwrap().core, 2);
-        assert_eq!(pick(&clock, &[true, false, false], 0).unwrap().core, 1);
-        assert_eq!(pick(&clock, &[true; 3], 1), None);
-        let one = pick(&[7], &[false], 0).unwrap();
+        assert_eq!(pick(&clock, &[0; 3], &[false; 3], 0).unwrap().core, 0);
+        assert_eq!(pick(&clock, &[0; 3], &[false; 3], 1).unwrap().core, 1);
+        assert_eq!(pick(&clock, &[0; 3], &[false; 3], 2).unwrap().core, 2);
+        assert_eq!(
+            pick(&clock, &[0; 3], &[true, false, false], 0)
+                .unwrap()
+                .core,
+            1
+        );
+        assert_eq!(pick(&clock, &[0; 3], &[true; 3], 1), None);
+        let one = pick(&[7], &[0], &[false], 0).unwrap();
         assert_eq!((one.core, one.second), (0, u64::MAX));
     }
 }

@@ -129,6 +129,13 @@ fn print_table(name: &str, entry: u32, o: &Outcome) {
         o.instructions(),
         o.cycles()
     );
+    if o.late_requests > 0 {
+        println!(
+            "model check: {} requests reached a shared unit out of time order (the known case: the \
+             second access of a misaligned or atomic instruction); their contention is approximate",
+            o.late_requests
+        );
+    }
     println!("{}", o.exit);
 }
 
@@ -194,6 +201,7 @@ fn to_json(name: &str, o: &Outcome) -> serde_json::Value {
         "instructions": o.instructions(),
         "cycles": o.cycles(),
         "model": if o.timed { "timing" } else { "functional" },
+        "late_requests": o.late_requests,
         "cores": o.cores.iter().map(|c| {
             let mut v = counters_json(&c.counters);
             v["core"] = json!(c.core);

@@ -211,6 +211,11 @@ impl Dma {
         })
     }
 
+    /// The next beat cannot start before cycle `until` (it waits for the L2 port).
+    pub fn defer(&mut self, until: u64) {
+        self.free = self.free.max(until);
+    }
+
     /// Are transfers in flight?
     pub fn active(&self) -> bool {
         !self.queue.is_empty()

@@ -38,7 +38,7 @@ pub struct Lookup {
 }
 
 impl ICache {
-    /// A cache of `bytes` in lines of `line` bytes ([`WAYS`] ways), refilled in `refill` cycles.
+    /// A cache of `bytes` in lines of `line` bytes (`WAYS` ways), refilled in `refill` cycles.
     pub fn new(bytes: u32, line: u32, refill: u64) -> ICache {
         let sets = (bytes / line / WAYS as u32) as usize;
         ICache {

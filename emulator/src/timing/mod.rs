@@ -24,7 +24,11 @@
 //!   cycles per operation. Waiting for a busy unit is FPU contention.
 //!
 //! Requests reach the shared resources in time order because the machine always steps the core
-//! whose local clock is lowest, so contention comes out of the model, not from a factor.
+//! whose next request comes first: [`CoreTiming::issue`] computes when an instruction's first
+//! shared request happens (after its fetch and operand waits) before it executes, and a core whose
+//! request would come after another core's time stops there with that cycle as its scheduler
+//! key. So contention comes out of the model, not from a factor; [`Units::late_requests`]
+//! counts what still arrives out of order (second accesses of misaligned or atomic instructions).
 
 pub mod banks;
 pub mod icache;
@@ -143,6 +147,21 @@ impl Units {
         }
     }
 
+    /// Requests that reached a shared unit earlier than one it had already granted (see
+    /// [`Banks::late`]).
+    pub fn late_requests(&self) -> u64 {
+        [
+            &self.tcdm,
+            &self.l2_banks,
+            &self.l2_port,
+            &self.fpu,
+            &self.fdiv,
+        ]
+        .iter()
+        .map(|b| b.late())
+        .sum()
+    }
+
     /// Grant one access to `addr` requested at cycle `t`: (grant cycle, latency).
     #[inline(always)]
     fn access(&mut self, addr: u32, t: u64, k: &mut Counters) -> (u64, u64) {
@@ -171,6 +190,14 @@ pub struct ClusterTiming {
     /// Local clock of each core: the earliest cycle its next instruction may issue (kept apart
     /// from the scoreboards so the scheduler's scan reads one cache line).
     pub clock: Vec<u64>,
+    /// Scheduler key of a core that stopped before an instruction ([`CoreTiming::issue`]): the
+    /// cycle of that instruction's first request to a shared resource (0 once the core runs on).
+    /// The scheduler orders cores by `max(clock, key)`, so requests reach the shared resources
+    /// in time order even when an instruction waits for its operands or its fetch.
+    pub key: Vec<u64>,
+    /// Cycles the general step's [`CoreTiming::issue`] spent fetching each core's next
+    /// instruction (for timing traces).
+    pub early: Vec<u64>,
     pub cores: Vec<CoreTiming>,
     pub units: Units,
     /// Issue information of the last accounted instruction (kept only with `trace`).
@@ -183,6 +210,8 @@ impl ClusterTiming {
     pub fn new(cores: usize) -> ClusterTiming {
         ClusterTiming {
             clock: vec![0; cores],
+            key: vec![0; cores],
+            early: vec![0; cores],
             cores: (0..cores).map(|_| CoreTiming::new()).collect(),
             units: Units::new(),
             last: Issued {
@@ -217,8 +246,15 @@ impl ClusterTiming {
         self.cores[c].fetch_line = u32::MAX;
     }
 
-    /// One DMA beat at cycle `at`: the L2 port and the TCDM banks of the words of
-    /// `[tcdm, tcdm + len)`; returns the cycle the engine can start its next beat.
+    /// The cycle a DMA beat ready at `at` gets the L2 port (the beat waits for it before it
+    /// requests its TCDM banks).
+    pub fn dma_port(&self, at: u64) -> u64 {
+        self.units.l2_port.free_at(0).max(at)
+    }
+
+    /// One DMA beat at cycle `at`, when the L2 port is free ([`ClusterTiming::dma_port`]): the
+    /// port and the TCDM banks of the words of `[tcdm, tcdm + len)`; returns the cycle the
+    /// engine can start its next beat.
     pub fn dma_beat(&mut self, at: u64, tcdm: u32, len: u32) -> u64 {
         let u = &mut self.units;
         let p = u.l2_port.request(0, at);
@@ -256,28 +292,81 @@ impl CoreTiming {
         k: &mut Counters,
     ) -> Issued {
         let start = *clock;
-        let t = if ex.pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE {
+        let issue = match self.issue(units, clock, ex.pc, inst, u64::MAX, k) {
+            Ok(i) | Err(i) => i,
+        };
+        let fetched = *clock;
+        let mut issued = self.complete(units, clock, c, inst, ex, issue, access, k);
+        if fetched > start {
+            // The fetch waited for the instruction cache.
+            issued.stall = issued.issue - start;
+            issued.cause = "icache";
+        }
+        issued
+    }
+
+    /// The first part of accounting `inst` at `pc`, before it executes: its fetch (through the
+    /// instruction cache for code in L2; `*now` becomes the cycle its bytes are there) and its
+    /// issue cycle, when its sources are ready (`Ok`). If the instruction's first request to a
+    /// shared resource comes at or after `lim`, it must let the other cores go first: `Err`
+    /// with the cycle of that request (its scheduler key); a fetch that comes before `lim` is
+    /// done, so that the memory or FPU request that follows the refill is tested in turn.
+    #[inline(always)]
+    pub fn issue(
+        &mut self,
+        units: &mut Units,
+        now: &mut u64,
+        pc: u32,
+        inst: &Inst,
+        lim: u64,
+        k: &mut Counters,
+    ) -> Result<u64, u64> {
+        if pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE {
             let line = self.fetch_line;
-            let last_byte = ex.pc + inst.len as u32 - 1;
-            if ex.pc >> 4 == line && last_byte >> 4 == line {
-                start
-            } else {
-                self.fetch(&mut units.icache, ex.pc, inst.len, start, k)
+            let last_byte = pc + inst.len as u32 - 1;
+            if pc >> 4 != line || last_byte >> 4 != line {
+                if *now >= lim {
+                    return Err(*now);
+                }
+                *now = self.fetch(&mut units.icache, pc, inst.len, *now, k);
             }
         } else {
             // Uncached code (TCDM, test RAM): no fetch cost; no L2 line is being fetched.
             self.fetch_line = u32::MAX;
-            start
-        };
+        }
         // Operands: the instruction waits for its latest source (register 0, the "no register"
         // of the usage lists, is never written, so it is always ready).
         let [s0, s1, s2] = inst.regs.src.map(|s| self.ready[s as usize]);
-        let issue = t.max(s0).max(s1).max(s2);
-        let wait = issue - t;
+        let issue = (*now).max(s0.max(s1).max(s2));
+        if issue >= lim && shared_class(inst.class) {
+            return Err(issue);
+        }
+        Ok(issue)
+    }
+
+    /// The rest of accounting an executed instruction that [`CoreTiming::issue`] issued at
+    /// `issue` (from `*clock`, after its fetch): stalls, the class's cost and shared units, the
+    /// scoreboard; `*clock` becomes the earliest issue of the next instruction.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn complete(
+        &mut self,
+        units: &mut Units,
+        clock: &mut u64,
+        c: usize,
+        inst: &Inst,
+        ex: &Executed,
+        issue: u64,
+        access: impl FnOnce() -> (u32, u32),
+        k: &mut Counters,
+    ) -> Issued {
+        let start = *clock;
+        let wait = issue - start;
         // The wait is counted by what produced the first source that was that late.
         let late = if wait == 0 {
             Producer::Alu
         } else {
+            let [s0, s1, s2] = inst.regs.src.map(|s| self.ready[s as usize]);
             let r = inst.regs.src[[s0, s1, s2].iter().position(|&r| r == issue).unwrap_or(0)];
             self.producer[r as usize]
         };
@@ -403,16 +492,12 @@ impl CoreTiming {
         }
         self.prev_dst = inst.regs.dst;
         *clock = next;
-        let cause = if t > start {
-            "icache"
-        } else {
-            match (wait > 0, late) {
-                (false, _) => "",
-                (true, Producer::Load) => "load-use",
-                (true, Producer::MulDiv) => "mul/div",
-                (true, Producer::Fpu) => "fpu-dep",
-                (true, Producer::Alu) => "dep",
-            }
+        let cause = match (wait > 0, late) {
+            (false, _) => "",
+            (true, Producer::Load) => "load-use",
+            (true, Producer::MulDiv) => "mul/div",
+            (true, Producer::Fpu) => "fpu-dep",
+            (true, Producer::Alu) => "dep",
         };
         Issued {
             issue,
@@ -420,27 +505,6 @@ impl CoreTiming {
             cause,
             next,
         }
-    }
-
-    /// Does executing `inst` at `pc` touch a shared resource (memory, FPU, divider, a new
-    /// instruction-cache line)? Instructions that do not can run ahead of the other cores'
-    /// clocks: their timing depends on their own core only.
-    #[inline(always)]
-    pub fn touches_shared(&self, pc: u32, inst: &Inst) -> bool {
-        let shared_class = !matches!(
-            inst.class,
-            Class::Alu
-                | Class::Mul
-                | Class::MulH
-                | Class::Div
-                | Class::Branch
-                | Class::Jal
-                | Class::Jalr
-                | Class::Csr
-        );
-        let line = self.fetch_line;
-        let in_l2 = pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE;
-        shared_class || (in_l2 && (pc >> 4 != line || (pc + inst.len as u32 - 1) >> 4 != line))
     }
 
     /// Instruction fetch of code in L2 at cycle `t`, through the instruction cache. Returns the
@@ -477,6 +541,22 @@ impl CoreTiming {
         self.fetch_line = line;
         l.ready
     }
+}
+
+/// Does an instruction of this class request a shared unit (memory, an FPU instance, the divider)?
+#[inline(always)]
+fn shared_class(class: Class) -> bool {
+    !matches!(
+        class,
+        Class::Alu
+            | Class::Mul
+            | Class::MulH
+            | Class::Div
+            | Class::Branch
+            | Class::Jal
+            | Class::Jalr
+            | Class::Csr
+    )
 }
 
 /// CSRs whose access costs 4 cycles: `mstatus`, the counters and the performance counters
