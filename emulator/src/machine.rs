@@ -247,52 +247,55 @@ impl Machine {
                 let h = &mut self.harts[c];
                 let bus = &mut self.bus;
                 let cache = &mut self.cache;
-                let mut exit = Exit::Done;
-                // Position of h.pc in the cache when known: after a sequential instruction the
-                // next one is the next slot of the same page, no lookup needed.
-                let mut pos: Option<(usize, usize)> = None;
-                while k < n {
-                    let (p, s) = match pos {
-                        Some((p, s)) if cache.at(p, s).len != 0 => (p, s),
-                        _ => match cache.position(h.pc, bus) {
-                            Ok(ps) => ps,
-                            Err(_) => {
-                                exit = Exit::Slow;
-                                break;
-                            }
-                        },
+                // The loop walks the decode-cache page of h.pc: after a sequential instruction
+                // or a jump within the page the next one is a slot of the same page, no lookup
+                // needed.
+                'page: loop {
+                    if k >= n {
+                        break Exit::Done;
+                    }
+                    let Ok((p, mut s)) = cache.position(h.pc, bus) else {
+                        break Exit::Slow;
                     };
-                    let pc = h.pc;
-                    let inst = cache.at(p, s);
-                    if matches!(inst.class, Class::System | Class::Div) {
-                        exit = Exit::Slow;
-                        break;
-                    }
-                    k += 1;
-                    h.cycle += 1;
-                    bus.now += 1;
-                    match (inst.exec)(h, inst, bus) {
-                        Next::Seq | Next::Sleep => {
-                            h.pc = h.pc.wrapping_add(inst.len as u32);
-                            let next = s + inst.len as usize / 2;
-                            pos = (next < SLOTS).then_some((p, next));
+                    let page = cache.page(p);
+                    loop {
+                        if k >= n {
+                            break 'page Exit::Done;
                         }
-                        Next::Jump(t) => {
-                            h.pc = t;
-                            pos = DecodeCache::same_page(pc, p, t);
+                        let inst = &page[s];
+                        if inst.len == 0 {
+                            // Not decoded yet (or invalidated): look it up again.
+                            continue 'page;
                         }
-                        Next::Trap(e) => {
-                            exit = Exit::Trap(e);
-                            break;
+                        let pc = h.pc;
+                        if matches!(inst.class, Class::System | Class::Div) {
+                            break 'page Exit::Slow;
                         }
-                    }
-                    h.instret += 1;
-                    if bus.attention() {
-                        exit = Exit::Attend(inst.regs.dst[0]);
-                        break;
+                        k += 1;
+                        h.cycle += 1;
+                        bus.now += 1;
+                        let here = match (inst.exec)(h, inst, bus) {
+                            Next::Seq | Next::Sleep => {
+                                h.pc = pc.wrapping_add(inst.len as u32);
+                                s += inst.len as usize / 2;
+                                s < SLOTS
+                            }
+                            Next::Jump(t) => {
+                                h.pc = t;
+                                s = ((t >> 1) as usize) & (SLOTS - 1);
+                                DecodeCache::same_page(pc, p, t).is_some()
+                            }
+                            Next::Trap(e) => break 'page Exit::Trap(e),
+                        };
+                        h.instret += 1;
+                        if bus.attention() {
+                            break 'page Exit::Attend(inst.regs.dst[0]);
+                        }
+                        if !here {
+                            continue 'page;
+                        }
                     }
                 }
-                exit
             };
             let step = match exit {
                 Exit::Done => return Step::Ran,

@@ -151,12 +151,23 @@ impl Doubled {
             if c.second != u64::MAX {
                 // Cores other than the chosen one at `second` (the chosen one is among the keys
                 // equal to it when its own key ties).
-                let eq = self.keys[..n].iter().filter(|&&k| k == c.second).count() as u32;
+                let eq = match n {
+                    9 => self.count::<9>(c.second),
+                    8 => self.count::<8>(c.second),
+                    _ => self.keys[..n].iter().filter(|&&k| k == c.second).count() as u32,
+                };
                 self.ties = eq - (c.clock == c.second) as u32;
                 self.second = c.second;
             }
         }
         ch
+    }
+
+    /// How many of the `N` keys equal `v` (unrolled).
+    #[inline(always)]
+    fn count<const N: usize>(&self, v: u64) -> u32 {
+        let w: &[u64; N] = self.keys[..N].try_into().expect("N keys");
+        w.iter().map(|&k| (k == v) as u32).sum()
     }
 
     #[inline(always)]
