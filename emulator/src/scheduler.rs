@@ -117,24 +117,30 @@ impl Doubled {
     /// change its key (with `rr` the position after it), as in the machine's turns.
     ///
     /// Shortcut: the chosen core ran until its key reached the old `second`, the lowest of the
-    /// others. If other cores tie at that key and the first core in rotating order is one of them,
-    /// it is the choice; it is the only one the pass would not need to look at when another tied
-    /// core stays behind (then `second` is the same key). Cores in lockstep on SPMD code take
-    /// this path on most switches.
+    /// others. If other cores tie at that key, the first of them in rotating order is the choice,
+    /// and when another core stays at that key, `second` is the same key: no pass over the keys is
+    /// needed, only a search from `rr` for the first core at that key. Cores in lockstep on SPMD
+    /// code take this path on most switches.
     #[inline(always)]
     pub fn pick(&mut self, rr: usize) -> Option<Choice> {
         let n = self.n;
         let m = self.second;
-        if self.ties > 0 && self.keys[rr] == m {
+        if self.ties > 0 {
             // The core that ran is the one before `rr`; its key is at `rr + n - 1` of the doubled
             // keys.
             let ran = self.keys[rr + n - 1];
             if ran >= m {
                 let ties = self.ties - 1 + (ran == m) as u32;
                 if ties > 0 {
+                    // The first core in rotating order at `m`: one of the cores other than the
+                    // one that ran is (`self.ties` of them), so the search stops before it.
+                    let mut i = rr;
+                    while self.keys[i] != m {
+                        i += 1;
+                    }
                     self.ties = ties;
                     return Some(Choice {
-                        core: rr,
+                        core: if i >= n { i - n } else { i },
                         clock: m,
                         second: m,
                     });
