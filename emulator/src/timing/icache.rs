@@ -13,17 +13,24 @@ const INVALID: u32 = u32::MAX;
 /// unrolled compares.
 const WAYS: usize = cost_models::cluster::ICACHE_WAYS as usize;
 
-/// The instruction cache, kept as one array per field of the ways of each set.
+/// The ways of one set.
+#[derive(Clone, Copy, Debug)]
+struct Set {
+    /// Tag of each way ([`INVALID`] if the way holds nothing).
+    tag: [u32; WAYS],
+    /// Cycle at which each way's data is present.
+    ready: [u64; WAYS],
+    /// Last use of each way, for LRU.
+    used: [u64; WAYS],
+}
+
+/// The instruction cache: its sets, each with the fields of its ways side by side.
 #[derive(Clone, Debug)]
 pub struct ICache {
-    /// Tag of each way ([`INVALID`] if the way holds nothing).
-    tag: Vec<[u32; WAYS]>,
-    /// Cycle at which each way's data is present.
-    ready: Vec<[u64; WAYS]>,
-    /// Last use of each way, for LRU.
-    used: Vec<[u64; WAYS]>,
+    sets: Vec<Set>,
     line_shift: u32,
     set_mask: u32,
+    tag_shift: u32,
     refill: u64,
     tick: u64,
 }
@@ -42,11 +49,17 @@ impl ICache {
     pub fn new(bytes: u32, line: u32, refill: u64) -> ICache {
         let sets = (bytes / line / WAYS as u32) as usize;
         ICache {
-            tag: vec![[INVALID; WAYS]; sets],
-            ready: vec![[0; WAYS]; sets],
-            used: vec![[0; WAYS]; sets],
+            sets: vec![
+                Set {
+                    tag: [INVALID; WAYS],
+                    ready: [0; WAYS],
+                    used: [0; WAYS],
+                };
+                sets
+            ],
             line_shift: line.trailing_zeros(),
             set_mask: sets as u32 - 1,
+            tag_shift: sets.trailing_zeros(),
             refill,
             tick: 0,
         }
@@ -62,24 +75,22 @@ impl ICache {
     #[inline]
     pub fn fetch(&mut self, line: u32, t: u64) -> Lookup {
         self.tick += 1;
-        let set = (line & self.set_mask) as usize;
-        let tag = line >> self.set_mask.count_ones();
-        let tags = &mut self.tag[set];
-        if let Some(w) = (0..WAYS).find(|&w| tags[w] == tag) {
-            self.used[set][w] = self.tick;
+        let tag = line >> self.tag_shift;
+        let set = &mut self.sets[(line & self.set_mask) as usize];
+        if let Some(w) = (0..WAYS).find(|&w| set.tag[w] == tag) {
+            set.used[w] = self.tick;
             return Lookup {
-                ready: t.max(self.ready[set][w]),
+                ready: t.max(set.ready[w]),
                 miss: false,
             };
         }
         // Victim: an invalid way if any, else the least recently used (the first on ties).
-        let used = &self.used[set];
         let victim = (0..WAYS)
-            .min_by_key(|&w| (tags[w] != INVALID, used[w]))
+            .min_by_key(|&w| (set.tag[w] != INVALID, set.used[w]))
             .expect("at least one way");
-        tags[victim] = tag;
-        self.ready[set][victim] = t + self.refill;
-        self.used[set][victim] = self.tick;
+        set.tag[victim] = tag;
+        set.ready[victim] = t + self.refill;
+        set.used[victim] = self.tick;
         Lookup {
             ready: t + self.refill,
             miss: true,
@@ -88,7 +99,9 @@ impl ICache {
 
     /// Drop every line (the icache-control flush register).
     pub fn flush(&mut self) {
-        self.tag.fill([INVALID; WAYS]);
+        for s in &mut self.sets {
+            s.tag = [INVALID; WAYS];
+        }
     }
 }
 
