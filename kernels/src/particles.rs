@@ -24,14 +24,18 @@
 //!
 //! | variant | particles | cores | SoA total | AoS total | AoS vs SoA |
 //! |---|---|---|---|---|---|
-//! | fp32 | 256 (L1) | 1 | 3380 | 3262 | -3.5 % |
-//! | fp32 | 256 (L1) | 8 | 603 | 581 | -3.6 % |
-//! | fp32 | 4096 (L2) | 1 | 4011 | 3903 | -2.7 % |
-//! | fp32 | 4096 (L2) | 8 | 577 | 563 | -2.4 % |
-//! | fp16qm | 256 (L1) | 1 | 3428 | 3415 | -0.4 % |
-//! | fp16qm | 256 (L1) | 8 | 588 | 583 | -0.9 % |
-//! | fp16qm | 4096 (L2) | 1 | 4066 | 4055 | -0.3 % |
-//! | fp16qm | 4096 (L2) | 8 | 565 | 564 | -0.2 % |
+//! | fp32 | 256 (L1) | 1 | 3388 | 3257 | -3.9 % |
+//! | fp32 | 256 (L1) | 8 | 593 | 569 | -3.9 % |
+//! | fp32 | 4096 (L2) | 1 | 4019 | 3895 | -3.1 % |
+//! | fp32 | 4096 (L2) | 8 | 561 | 547 | -2.5 % |
+//! | fp16qm | 256 (L1) | 1 | 3428 | 3372 | -1.6 % |
+//! | fp16qm | 256 (L1) | 8 | 588 | 578 | -1.8 % |
+//! | fp16qm | 4096 (L2) | 1 | 4064 | 4009 | -1.4 % |
+//! | fp16qm | 4096 (L2) | 8 | 559 | 555 | -0.6 % |
+//!
+//! (The table was measured again after the timing model began to deliver shared-unit requests
+//! in exact time order; the per-step figures below are from the first measurement, on an
+//! earlier build.)
 //!
 //! Where the difference comes from (per-region counters of the firmware, slowest worker, per
 //! update):
