@@ -475,9 +475,6 @@ impl Machine {
                                 continue 'page;
                             }
                             let pc = h.pc;
-                            if inst.class == Class::System {
-                                break 'page Exit::Slow;
-                            }
                             // An instruction whose first shared request would come at or after the
                             // limit waits for the other cores; others may run past the limit, but
                             // only for a bounded stretch (a core spinning in `j .` must yield).
@@ -494,6 +491,10 @@ impl Machine {
                                     break 'page Exit::Yield;
                                 }
                             };
+                            if inst.class == Class::System {
+                                // Fetched (through the same gate), executed by the general step.
+                                break 'page Exit::Slow;
+                            }
                             h.cycle = now;
                             bus.now = now;
                             let divisor = if inst.class == Class::Div {

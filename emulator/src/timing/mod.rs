@@ -544,6 +544,7 @@ impl CoreTiming {
 }
 
 /// Does an instruction of this class request a shared unit (memory, an FPU instance, the divider)?
+/// (System instructions, `ecall`, `mret`, `wfi` and the like, reach none.)
 #[inline(always)]
 fn shared_class(class: Class) -> bool {
     !matches!(
@@ -556,6 +557,7 @@ fn shared_class(class: Class) -> bool {
             | Class::Jal
             | Class::Jalr
             | Class::Csr
+            | Class::System
     )
 }
 
