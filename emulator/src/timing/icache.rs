@@ -33,6 +33,10 @@ pub struct ICache {
     tag_shift: u32,
     refill: u64,
     tick: u64,
+    /// Latest fetch cycle so far, and the fetches that came earlier than it (the time-order
+    /// self-check, as [`super::banks::Banks::late`]).
+    latest: u64,
+    late: u64,
 }
 
 /// Result of a fetch lookup.
@@ -62,6 +66,8 @@ impl ICache {
             tag_shift: sets.trailing_zeros(),
             refill,
             tick: 0,
+            latest: 0,
+            late: 0,
         }
     }
 
@@ -75,6 +81,8 @@ impl ICache {
     #[inline]
     pub fn fetch(&mut self, line: u32, t: u64) -> Lookup {
         self.tick += 1;
+        self.late += (t < self.latest) as u64;
+        self.latest = self.latest.max(t);
         let tag = line >> self.tag_shift;
         let set = &mut self.sets[(line & self.set_mask) as usize];
         if let Some(w) = (0..WAYS).find(|&w| set.tag[w] == tag) {
@@ -95,6 +103,11 @@ impl ICache {
             ready: t + self.refill,
             miss: true,
         }
+    }
+
+    /// Fetches that came earlier than a fetch before them (0 when all arrive in time order).
+    pub fn late(&self) -> u64 {
+        self.late
     }
 
     /// Drop every line (the icache-control flush register).

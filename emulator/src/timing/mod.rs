@@ -58,6 +58,9 @@ pub struct CoreTiming {
     producer: [Producer; 256],
     prev_dst: [u8; 2],
     fetch_line: u32,
+    /// The pc of an instruction whose fetch is done but which has not executed yet (it stopped
+    /// before its request, or the general step runs it): it is not fetched twice.
+    fetched: u32,
 }
 
 impl CoreTiming {
@@ -67,6 +70,7 @@ impl CoreTiming {
             producer: [Producer::Alu; 256],
             prev_dst: [0; 2],
             fetch_line: u32::MAX,
+            fetched: u32::MAX,
         }
     }
 }
@@ -147,19 +151,17 @@ impl Units {
         }
     }
 
-    /// Requests that reached a shared unit earlier than one it had already granted (see
-    /// [`Banks::late`]).
+    /// Requests that reached a shared unit (a bank set or the instruction cache) earlier than one
+    /// it had already served (see [`Banks::late`]).
     pub fn late_requests(&self) -> u64 {
-        [
+        let banks = [
             &self.tcdm,
             &self.l2_banks,
             &self.l2_port,
             &self.fpu,
             &self.fdiv,
-        ]
-        .iter()
-        .map(|b| b.late())
-        .sum()
+        ];
+        banks.iter().map(|b| b.late()).sum::<u64>() + self.icache.late()
     }
 
     /// Grant one access to `addr` requested at cycle `t`: (grant cycle, latency).
@@ -244,6 +246,7 @@ impl ClusterTiming {
         }
         // The fetch stream restarts after a sleep.
         self.cores[c].fetch_line = u32::MAX;
+        self.cores[c].fetched = u32::MAX;
     }
 
     /// The cycle a DMA beat ready at `at` gets the L2 port (the beat waits for it before it
@@ -270,6 +273,8 @@ impl ClusterTiming {
     /// A trap redirects the fetch: it costs a jump (EST: as a taken jump to `mtvec`).
     pub fn trap(&mut self, c: usize) {
         self.clock[c] += pl::JUMP;
+        // The trapping instruction did not execute; it is fetched again if it runs again.
+        self.cores[c].fetched = u32::MAX;
     }
 }
 
@@ -322,13 +327,12 @@ impl CoreTiming {
         k: &mut Counters,
     ) -> Result<u64, u64> {
         if pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE {
+            let ic = &units.icache;
+            let (first, last) = (ic.line(pc), ic.line(pc + inst.len as u32 - 1));
             let line = self.fetch_line;
-            let last_byte = pc + inst.len as u32 - 1;
-            if pc >> 4 != line || last_byte >> 4 != line {
-                if *now >= lim {
-                    return Err(*now);
-                }
-                *now = self.fetch(&mut units.icache, pc, inst.len, *now, k);
+            if (first != line || last != line) && self.fetched != pc {
+                self.fetch(&mut units.icache, first, last, now, lim, k)?;
+                self.fetched = pc;
             }
         } else {
             // Uncached code (TCDM, test RAM): no fetch cost; no L2 line is being fetched.
@@ -491,6 +495,7 @@ impl CoreTiming {
             self.producer[d1 as usize] = Producer::Alu;
         }
         self.prev_dst = inst.regs.dst;
+        self.fetched = u32::MAX;
         *clock = next;
         let cause = match (wait > 0, late) {
             (false, _) => "",
@@ -507,26 +512,30 @@ impl CoreTiming {
         }
     }
 
-    /// Instruction fetch of code in L2 at cycle `t`, through the instruction cache. Returns the
-    /// cycle the instruction is available.
+    /// Instruction fetch of code in L2 from `*now`, through the instruction cache, of the lines
+    /// `first` to `last` of an instruction; `*now` becomes the cycle its bytes are available.
+    /// Usually one line; a 32-bit instruction across a line boundary needs the next one too,
+    /// requested when the first one's bytes are there. A request at or after `lim` is not made:
+    /// `Err` with its cycle (the fetch goes on from there when the core resumes).
     #[inline(never)]
     fn fetch(
         &mut self,
         icache: &mut ICache,
-        pc: u32,
-        len: u8,
-        mut t: u64,
+        first: u32,
+        last: u32,
+        now: &mut u64,
+        lim: u64,
         k: &mut Counters,
-    ) -> u64 {
-        // Usually one line; a 32-bit instruction across a line boundary needs the next one too.
-        let (first, last) = (icache.line(pc), icache.line(pc + len as u32 - 1));
-        if first != self.fetch_line {
-            t = self.fetch_line_at(icache, first, t, k);
+    ) -> Result<(), u64> {
+        for line in [first, last] {
+            if line != self.fetch_line {
+                if *now >= lim {
+                    return Err(*now);
+                }
+                *now = self.fetch_line_at(icache, line, *now, k);
+            }
         }
-        if last != first {
-            t = self.fetch_line_at(icache, last, t, k);
-        }
-        t
+        Ok(())
     }
 }
 
