@@ -327,8 +327,9 @@ impl CoreTiming {
         k: &mut Counters,
     ) -> Result<u64, u64> {
         if pc.wrapping_sub(map::L2_BASE) < map::L2_SIZE {
-            let ic = &units.icache;
-            let (first, last) = (ic.line(pc), ic.line(pc + inst.len as u32 - 1));
+            // Line numbers of the cluster's cache (`Units::new` builds it with this line size).
+            const SHIFT: u32 = cl::ICACHE_LINE.trailing_zeros();
+            let (first, last) = (pc >> SHIFT, (pc + inst.len as u32 - 1) >> SHIFT);
             let line = self.fetch_line;
             if (first != line || last != line) && self.fetched != pc {
                 self.fetch(&mut units.icache, first, last, now, lim, k)?;
