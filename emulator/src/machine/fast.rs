@@ -1,0 +1,255 @@
+//! The fast timed loop: one core's instructions in a tight loop over split borrows, with the
+//! scheduler's core switches done in place (no return to the general loop between turns), and
+//! where each core stopped in the decode cache.
+
+use super::{Machine, Step};
+use crate::decode_cache::{DecodeCache, SLOTS};
+use crate::isa::{Class, Next};
+use crate::scheduler;
+use crate::timing::{ClusterTiming, Executed};
+
+/// Cycles a core may run past the next core's clock on instructions that touch no shared
+/// resource (its private timing is unaffected; the bound keeps a spinning core from running away).
+const RUN_AHEAD: u64 = 256;
+
+/// Where a core's next instruction is in the decode cache: its pc (high 32 bits), page (21 bits)
+/// and slot (11 bits) in one word.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Cursor(u64);
+
+impl Cursor {
+    /// No position (an odd pc, which no instruction has).
+    pub(super) const NONE: Cursor = Cursor(u64::MAX);
+
+    #[inline(always)]
+    fn new(pc: u32, page: usize, slot: usize) -> Cursor {
+        debug_assert!(page < 1 << 21 && slot < SLOTS);
+        Cursor((pc as u64) << 32 | (page as u64) << 11 | slot as u64)
+    }
+
+    /// The (page, slot) if the cursor is at `pc`.
+    #[inline(always)]
+    fn at(self, pc: u32) -> Option<(usize, usize)> {
+        ((self.0 >> 32) as u32 == pc).then_some((
+            ((self.0 >> 11) & ((1 << 21) - 1)) as usize,
+            (self.0 & 0x7ff) as usize,
+        ))
+    }
+}
+
+impl Machine {
+    /// Timing mode, no trace: run core `c` while its instructions' requests to shared resources
+    /// come before `limit` (a request at the time the core won the pick goes first) — and
+    /// instructions that touch no shared resource beyond it, for a bounded stretch (their timing
+    /// is the core's own, so shared resources still see every request in time order) — in a tight
+    /// loop over split borrows; system instructions, traps and bus attention take the general
+    /// step.
+    ///
+    /// When the core reaches its limit and nothing changed the set of awake cores, the next core
+    /// is picked right here (same rule as the general scheduler) instead of returning; the result
+    /// says which core the returned step belongs to.
+    #[inline(never)]
+    pub(super) fn run_timed_until(&mut self, mut c: usize, mut limit: u64) -> (usize, Step) {
+        enum Exit {
+            /// The core reached its limit and the general loop must pick (DMA work, rescan).
+            Yield,
+            Slow,
+            Attend(u8),
+        }
+        loop {
+            let exit = {
+                let n = self.harts.len();
+                let harts = &mut self.harts[..n];
+                let bus = &mut self.bus;
+                let cache = &mut self.cache;
+                let cursor = &mut self.cursor[..n];
+                let asleep = &self.asleep[..n];
+                let rr = &mut self.rr;
+                // Only `attend` sets it, and that leaves this loop.
+                let rescan = self.rescan;
+                let max_cycles = self.max_cycles;
+                let ClusterTiming {
+                    clock,
+                    key: parked,
+                    cores,
+                    units,
+                    ..
+                } = self.timing.as_mut().expect("timing mode");
+                let clock = &mut clock[..n];
+                let parked = &mut parked[..n];
+                let cores = &mut cores[..n];
+                // The scheduler's keys; within this loop only the running core's changes.
+                let mut keys = scheduler::Doubled::new(clock, parked, asleep);
+                // One turn per iteration: switching cores stays inside this loop.
+                'turn: loop {
+                    let h = &mut harts[c];
+                    let core = &mut cores[c];
+                    // The core's clock lives in a local for the turn.
+                    let mut now = clock[c];
+                    bus.core = c as u32;
+                    // The core won the pick at its key: a request at that cycle goes first, any
+                    // later one is tested against the limit. Later instructions of the turn
+                    // request later than the key, so one bound serves the whole turn.
+                    let won = now.max(parked[c]).saturating_add(1);
+                    let lim = limit.max(won);
+                    let lim_ahead = limit.saturating_add(RUN_AHEAD).max(won);
+                    let mut pos = cursor[c].at(h.pc);
+                    // Where the core stops, the cycle of its next shared request.
+                    let mut key = 0;
+                    let exit = 'page: loop {
+                        let (p, mut s) = match pos.take() {
+                            Some(ps) => ps,
+                            None => match cache.position(h.pc, bus) {
+                                Ok(ps) => ps,
+                                Err(_) => break Exit::Slow,
+                            },
+                        };
+                        let page = cache.page(p);
+                        // Instructions of this page, until control leaves it.
+                        loop {
+                            let inst = &page[s];
+                            if inst.len == 0 {
+                                // Not decoded yet (or invalidated): look it up again.
+                                continue 'page;
+                            }
+                            let pc = h.pc;
+                            // An instruction whose first shared request would come at or after the
+                            // limit waits for the other cores; others may run past the limit, but
+                            // only for a bounded stretch (a core spinning in `j .` must yield).
+                            let issue = if now >= lim_ahead {
+                                Err(now)
+                            } else {
+                                core.issue(units, &mut now, pc, inst, lim, &mut h.counters)
+                            };
+                            let issue = match issue {
+                                Ok(i) => i,
+                                Err(k) => {
+                                    key = k;
+                                    cursor[c] = Cursor::new(pc, p, s);
+                                    break 'page Exit::Yield;
+                                }
+                            };
+                            if inst.class == Class::System {
+                                // Fetched (through the same gate), executed by the general step.
+                                break 'page Exit::Slow;
+                            }
+                            h.cycle = now;
+                            bus.now = now;
+                            let divisor = if inst.class == Class::Div {
+                                h.x(inst.rs2)
+                            } else {
+                                0
+                            };
+                            let next = (inst.exec)(h, inst, bus);
+                            if let Next::Seq | Next::Sleep = next {
+                                // Straight on: the common case, accounted with `taken` known.
+                                h.instret += 1;
+                                h.pc = pc.wrapping_add(inst.len as u32);
+                                s += inst.len as usize / 2;
+                                let ex = Executed {
+                                    pc,
+                                    retired: true,
+                                    taken: false,
+                                    misaligned_target: false,
+                                    access: None,
+                                    divisor,
+                                };
+                                core.complete(
+                                    units,
+                                    &mut now,
+                                    c,
+                                    inst,
+                                    &ex,
+                                    issue,
+                                    || bus.last_access,
+                                    &mut h.counters,
+                                );
+                                if bus.attention() {
+                                    break 'page Exit::Attend(inst.regs.dst[0]);
+                                }
+                                if s >= SLOTS {
+                                    continue 'page;
+                                }
+                                continue;
+                            }
+                            let Next::Jump(t) = next else {
+                                // A trap: undo nothing, the general path's handler takes it.
+                                h.pc = pc;
+                                break 'page Exit::Slow;
+                            };
+                            h.instret += 1;
+                            h.pc = t;
+                            s = ((t >> 1) as usize) & (SLOTS - 1);
+                            // Where the next instruction is on this page, if it is.
+                            let here = DecodeCache::same_page(pc, p, t).is_some();
+                            let ex = Executed {
+                                pc,
+                                retired: true,
+                                taken: true,
+                                misaligned_target: t & 2 != 0
+                                    && if here && page[s].len != 0 {
+                                        page[s].len == 4
+                                    } else {
+                                        bus.fetch(t).is_ok_and(|w| w & 3 == 3)
+                                    },
+                                access: None,
+                                divisor,
+                            };
+                            core.complete(
+                                units,
+                                &mut now,
+                                c,
+                                inst,
+                                &ex,
+                                issue,
+                                || bus.last_access,
+                                &mut h.counters,
+                            );
+                            if bus.attention() {
+                                break 'page Exit::Attend(inst.regs.dst[0]);
+                            }
+                            if !here {
+                                continue 'page;
+                            }
+                        }
+                    };
+                    clock[c] = now;
+                    parked[c] = key;
+                    keys.set(c, now.max(key));
+                    h.cycle = now;
+                    if !matches!(exit, Exit::Yield) {
+                        break exit;
+                    }
+                    // Switch to the next core here unless the general loop has work to do.
+                    if bus.dma.active() || rescan {
+                        break exit;
+                    }
+                    let Some(ch) = keys.pick(*rr) else {
+                        break exit;
+                    };
+                    if ch.clock > max_cycles {
+                        break exit;
+                    }
+                    *rr = if ch.core + 1 == n { 0 } else { ch.core + 1 };
+                    c = ch.core;
+                    limit = ch.second.min(max_cycles.saturating_add(1));
+                    continue 'turn;
+                }
+            };
+            let step = match exit {
+                Exit::Yield => return (c, Step::Ran),
+                Exit::Slow => self.step_timed(c, &mut None),
+                Exit::Attend(dst) => match self.attend(c, dst) {
+                    Step::Ran if self.asleep[c] => Step::Slept,
+                    s => s,
+                },
+            };
+            if !matches!(step, Step::Ran) || self.rescan {
+                return (c, step);
+            }
+            if self.core_time(c) >= limit {
+                return (c, Step::Ran);
+            }
+        }
+    }
+}
