@@ -332,6 +332,10 @@ impl CoreTiming {
             let (first, last) = (pc >> SHIFT, (pc + inst.len as u32 - 1) >> SHIFT);
             let line = self.fetch_line;
             if (first != line || last != line) && self.fetched != pc {
+                if first != line && *now >= lim {
+                    // The fetch itself must wait (tested here: no call just to learn that).
+                    return Err(*now);
+                }
                 self.fetch(&mut units.icache, first, last, now, lim, k)?;
                 self.fetched = pc;
             }
@@ -528,13 +532,17 @@ impl CoreTiming {
         lim: u64,
         k: &mut Counters,
     ) -> Result<(), u64> {
-        for line in [first, last] {
-            if line != self.fetch_line {
-                if *now >= lim {
-                    return Err(*now);
-                }
-                *now = self.fetch_line_at(icache, line, *now, k);
+        if first != self.fetch_line {
+            if *now >= lim {
+                return Err(*now);
             }
+            *now = self.fetch_line_at(icache, first, *now, k);
+        }
+        if last != first {
+            if *now >= lim {
+                return Err(*now);
+            }
+            *now = self.fetch_line_at(icache, last, *now, k);
         }
         Ok(())
     }
