@@ -1,5 +1,6 @@
 //! `mclsim`: the command-line tool. Each subcommand lives in its own module under `commands/`.
-//! Errors print one line (`error: ...`) and exit with status 2.
+//! Errors print one line (`error: ...`) and exit with status 2. Output to a pipe that closes
+//! early (`mclsim run ... | head`) ends the process quietly, as Unix filters do.
 
 use clap::{Parser, Subcommand};
 
@@ -30,7 +31,22 @@ enum Command {
     ImportRecording(commands::import_recording::Args),
 }
 
+/// Restore the default action of SIGPIPE, which the Rust runtime ignores: a write to a closed
+/// pipe then ends the process silently (status 141 in a shell) instead of making `print!` panic.
+#[cfg(unix)]
+fn quiet_on_closed_pipe() {
+    // SAFETY: `signal` with `SIG_DFL` only changes the signal's disposition; it runs first in
+    // `main`, before any other thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
+#[cfg(not(unix))]
+fn quiet_on_closed_pipe() {}
+
 fn main() {
+    quiet_on_closed_pipe();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(a) => commands::run::main(a),
