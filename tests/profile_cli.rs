@@ -86,6 +86,11 @@ fn impossible_configurations_are_refused() {
         (vec!["--cores", "9"], "worker cores are 1 to 8"),
         (vec!["--placement", "l3"], "unknown placement"),
         (vec!["--layout", "soaos"], "unknown layout"),
+        // Refused from the count alone: building these inputs would take 128 GB of host memory.
+        (
+            vec!["--particles", "4294967288", "--cores", "1"],
+            "4294967288 fp32 particles take 68719476608 bytes, more than the",
+        ),
     ] {
         let mut a = vec!["profile"];
         a.extend(args.iter());

@@ -92,9 +92,22 @@ pub fn main(a: Args) -> Result<i32> {
         }
     }
     // Refuse impossible configurations before running anything.
+    let cap = mclsim::mcl::capacity().map_err(|e| anyhow::anyhow!("{e}"))?;
     for c in &cases {
+        // One set of particles always lives in L2: a count that cannot fit is refused before its
+        // inputs are built (they would take host memory in proportion).
+        let set = c.particles as u64 * 4 * c.variant.state_bytes() as u64;
+        if set > cap.l2 as u64 {
+            bail!(
+                "--particles {}: {} {} particles take {set} bytes, more than the {} bytes of L2 \
+                 the firmware has for data",
+                c.particles,
+                c.particles,
+                c.variant.name(),
+                cap.l2
+            );
+        }
         let inputs = mclsim::profile::inputs(c).map_err(anyhow::Error::msg)?;
-        let cap = mclsim::mcl::capacity().map_err(|e| anyhow::anyhow!("{e}"))?;
         if let Err(e) = mclsim::profile::config(c).plan(&inputs, &cap) {
             // The map may still fit in L2 (measure() moves it); the particles must fit.
             let l2_map = mclsim::mcl::RunConfig {
