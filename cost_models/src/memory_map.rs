@@ -46,3 +46,5 @@ pub const CLUSTER_CORES: u32 = 9;
 pub const TEST_RAM_BASE: u32 = 0x8000_0000;
 /// Default size of that RAM.
 pub const TEST_RAM_SIZE: u32 = 16 * 1024 * 1024;
+/// Largest size of that RAM: from 0x80000000 to the end of the 32-bit address space, 2 GiB.
+pub const TEST_RAM_MAX: u32 = 0u32.wrapping_sub(TEST_RAM_BASE);

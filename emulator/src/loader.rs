@@ -29,6 +29,11 @@ pub enum LoadError {
     OutsideMemory { vaddr: u32, memsz: u32 },
     #[error("segments overlap: 0x{a:08x} and 0x{b:08x}")]
     Overlap { a: u32, b: u32 },
+    #[error(
+        "a test RAM of {0} bytes does not fit at 0x80000000: at most {max} bytes (2 GiB) fit below the end of the 32-bit address space",
+        max = cost_models::memory_map::TEST_RAM_MAX
+    )]
+    TestRamTooLarge(u32),
 }
 
 /// One loadable segment.

@@ -49,7 +49,8 @@ pub struct Config {
     pub cores: u32,
     /// Stop a run whose cycle count exceeds this.
     pub max_cycles: u64,
-    /// Size of the RAM at 0x80000000 for RISC-V test programs (0 = none).
+    /// Size of the RAM at 0x80000000 for RISC-V test programs (0 = none; at most
+    /// `TEST_RAM_MAX`, 2 GiB, or [`Machine::new`] refuses it).
     pub test_ram: u32,
     /// Run the cycle-approximate timing model (false: functional only).
     pub timing: bool,
@@ -100,6 +101,9 @@ enum Step {
 impl Machine {
     /// A machine with `program` loaded.
     pub fn new(program: &Program, config: &Config) -> Result<Machine, LoadError> {
+        if config.test_ram > cost_models::memory_map::TEST_RAM_MAX {
+            return Err(LoadError::TestRamTooLarge(config.test_ram));
+        }
         let mut bus = Bus::gap9(config.test_ram);
         program.load_into(&mut bus)?;
         let cores = config

@@ -124,7 +124,13 @@ pub struct Bus {
 
 impl Bus {
     /// The GAP9 cluster map, plus the test RAM at 0x80000000 of `test_ram` bytes (0 leaves it out).
+    /// `test_ram` must fit below the end of the address space (at most `TEST_RAM_MAX`, 2 GiB):
+    /// [`crate::Machine::new`] refuses larger sizes with an error before it builds the bus.
     pub fn gap9(test_ram: u32) -> Bus {
+        assert!(
+            test_ram <= map::TEST_RAM_MAX,
+            "test RAM of {test_ram} bytes does not fit at 0x80000000"
+        );
         let mut regions = vec![
             Region {
                 name: "L1",

@@ -24,8 +24,9 @@ pub struct Args {
     /// Stop the run after this many cycles.
     #[arg(long, default_value_t = 1_000_000_000)]
     max_cycles: u64,
-    /// Size in bytes of the RAM at 0x80000000 for RISC-V test programs (0 = none).
-    #[arg(long, default_value_t = cost_models::memory_map::TEST_RAM_SIZE)]
+    /// Size in bytes of the RAM at 0x80000000 for RISC-V test programs (0 = none; at most
+    /// 2147483648, 2 GiB, which reaches the end of the 32-bit address space).
+    #[arg(long, default_value_t = cost_models::memory_map::TEST_RAM_SIZE, value_parser = test_ram_size)]
     test_ram: u32,
     /// Print one line per executed instruction to stderr (pc, word, disassembly, registers written).
     #[arg(long)]
@@ -39,6 +40,17 @@ pub struct Args {
     /// Print the result as JSON.
     #[arg(long)]
     json: bool,
+}
+
+/// Parse `--test-ram`: a byte count that fits between 0x80000000 and the end of the address space.
+fn test_ram_size(s: &str) -> Result<u32, String> {
+    let max = cost_models::memory_map::TEST_RAM_MAX;
+    let n: u64 = s
+        .parse()
+        .map_err(|_| format!("not a byte count (0 to {max})"))?;
+    u32::try_from(n).ok().filter(|&n| n <= max).ok_or(format!(
+        "a test RAM at 0x80000000 can hold at most {max} bytes (2 GiB, up to the end of the 32-bit address space)"
+    ))
 }
 
 pub fn main(a: Args) -> Result<i32> {
