@@ -96,6 +96,52 @@ fn wrong_machine() {
 }
 
 #[test]
+fn data_encoding() {
+    let mut bytes = elf(&[(0x1c01_0000, PROGRAM, 16)], 1, 243);
+    bytes[5] = 0; // EI_DATA: ELFDATANONE, invalid
+    assert_error(
+        "endian0.elf",
+        &bytes,
+        "invalid ELF data encoding: EI_DATA = 0, expected 1 (little-endian)",
+    );
+    bytes[5] = 7;
+    assert_error("endian7.elf", &bytes, "EI_DATA = 7");
+    bytes[5] = 2; // ELFDATA2MSB
+    assert_error("bigendian.elf", &bytes, "big-endian ELF");
+}
+
+#[test]
+fn odd_entry_point() {
+    let mut bytes = elf(&[(0x1c01_0000, PROGRAM, 16)], 1, 243);
+    bytes[24..28].copy_from_slice(&0x1c01_0001u32.to_le_bytes());
+    assert_eq!(
+        Program::parse(&bytes).map(|p| p.entry),
+        Err(LoadError::OddEntry(0x1c01_0001))
+    );
+    assert_error(
+        "odd_entry.elf",
+        &bytes,
+        "entry point 0x1c010001 is odd: instructions start at even addresses",
+    );
+    // 2 mod 4 is a legal entry (compressed code).
+    bytes[24..28].copy_from_slice(&0x1c01_0002u32.to_le_bytes());
+    assert_eq!(Program::parse(&bytes).map(|p| p.entry), Ok(0x1c01_0002));
+}
+
+#[test]
+fn no_loadable_segment() {
+    let message = "no loadable segment: the ELF has no PT_LOAD segment with p_memsz > 0";
+    assert_error("noseg.elf", &elf(&[], 1, 243), message);
+    // A PT_LOAD segment of 0 bytes loads nothing either.
+    let empty: &[u8] = &[];
+    assert_error(
+        "empty_seg.elf",
+        &elf(&[(0x1c01_0000, empty, 0)], 1, 243),
+        message,
+    );
+}
+
+#[test]
 fn segment_outside_memory() {
     let bytes = elf(&[(0x2000_0000, PROGRAM, 16)], 1, 243);
     assert_error(

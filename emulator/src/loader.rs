@@ -2,7 +2,10 @@
 //! `p_vaddr` and zero-filled from `p_filesz` to `p_memsz`; the entry point and the symbol table are
 //! kept (the HTIF `tohost` symbol, and symbols for the host to find mailboxes).
 //!
-//! Every malformed input is a [`LoadError`] with one readable line, never a panic.
+//! Every malformed input is a [`LoadError`] with one readable line, never a panic. Besides the
+//! header checks (class, data encoding, machine, type) and segments that lie outside the file or
+//! mapped RAM or overlap, an executable must have at least one PT_LOAD segment with `p_memsz > 0`
+//! and an even entry point (2 mod 4 is legal: compressed instructions).
 
 use crate::memory::Bus;
 use goblin::elf::{header, program_header::PT_LOAD, Elf};
@@ -19,6 +22,8 @@ pub enum LoadError {
     WrongClass(&'static str),
     #[error("big-endian ELF, expected little-endian RISC-V")]
     BigEndian,
+    #[error("invalid ELF data encoding: EI_DATA = {0}, expected 1 (little-endian)")]
+    InvalidDataEncoding(u8),
     #[error("wrong machine: e_machine = {0}, expected RISC-V (243)")]
     WrongMachine(u16),
     #[error("not an executable: e_type = {0}, expected ET_EXEC")]
@@ -29,6 +34,10 @@ pub enum LoadError {
     OutsideMemory { vaddr: u32, memsz: u32 },
     #[error("segments overlap: 0x{a:08x} and 0x{b:08x}")]
     Overlap { a: u32, b: u32 },
+    #[error("no loadable segment: the ELF has no PT_LOAD segment with p_memsz > 0")]
+    NoSegment,
+    #[error("entry point 0x{0:08x} is odd: instructions start at even addresses")]
+    OddEntry(u32),
     #[error(
         "a test RAM of {0} bytes does not fit at 0x80000000: at most {max} bytes (2 GiB) fit below the end of the 32-bit address space",
         max = cost_models::memory_map::TEST_RAM_MAX
@@ -70,8 +79,10 @@ impl Program {
             header::ELFCLASS64 => return Err(LoadError::WrongClass("ELF64")),
             _ => return Err(LoadError::WrongClass("invalid class byte")),
         }
-        if bytes[header::EI_DATA] != header::ELFDATA2LSB {
-            return Err(LoadError::BigEndian);
+        match bytes[header::EI_DATA] {
+            header::ELFDATA2LSB => {}
+            header::ELFDATA2MSB => return Err(LoadError::BigEndian),
+            d => return Err(LoadError::InvalidDataEncoding(d)),
         }
         let machine = u16::from_le_bytes([bytes[18], bytes[19]]);
         if machine != header::EM_RISCV {
@@ -131,6 +142,13 @@ impl Program {
                 memsz: ph.p_memsz as u32,
                 data: bytes[ph.p_offset as usize..end as usize].to_vec(),
             });
+        }
+        if segments.is_empty() {
+            return Err(LoadError::NoSegment);
+        }
+        // 32-bit instructions may start at 2 mod 4 (compressed code), never at an odd address.
+        if elf.entry & 1 != 0 {
+            return Err(LoadError::OddEntry(elf.entry as u32));
         }
         segments.sort_by_key(|s| s.vaddr);
         for w in segments.windows(2) {
