@@ -22,7 +22,8 @@
 //! cores take turns a quantum of instructions at a time, deterministic as well.
 //!
 //! A trap is delivered to `mtvec`; with `mtvec = 0` (its reset value) there is no handler and the
-//! run ends with a report.
+//! run ends with a report. A DMA command or transfer that the DMA refuses (outside memory, see
+//! `devices::dma`) ends the run after the store that issued it, with [`Exit::Dma`].
 
 use crate::counters::Profile;
 use crate::decode_cache::{DecodeCache, SLOTS};
@@ -322,7 +323,9 @@ impl Machine {
                     Some((bt, _, _)) => tb < bt,
                 };
                 if dma_first {
-                    self.dma_beat();
+                    if let Some(e) = self.dma_beat() {
+                        return e;
+                    }
                     continue;
                 }
                 second = second.min(tb);
@@ -379,21 +382,20 @@ impl Machine {
     }
 
     /// Perform the DMA's next beat (timing mode): bank and port grants, the copy, completion.
-    fn dma_beat(&mut self) {
-        let Some(b) = self.bus.dma.beat() else {
-            return;
-        };
+    /// A copy that fails ends the run (transfers are checked when queued, so it does not).
+    fn dma_beat(&mut self) -> Option<Exit> {
+        let b = self.bus.dma.beat()?;
         let timing = self.timing.as_mut().expect("timing mode");
         let port = timing.dma_port(b.at);
         if port > b.at {
             // The port is taken: the beat comes back when it is free, so that its TCDM requests
             // reach the banks in time order with the cores'.
             self.bus.dma.defer(port);
-            return;
+            return None;
         }
         let end = timing.dma_beat(b.at, b.tcdm, b.len);
-        if self.bus.dma_copy(b.tcdm, b.ext, b.len, b.to_l1).is_err() {
-            self.bus.dma.rejected += 1;
+        if let Err(f) = self.bus.dma_copy(b.tcdm, b.ext, b.len, b.to_l1) {
+            return self.bus.dma.beat_fault(&b, f.addr).map(Exit::Dma);
         }
         if let Some(done) = self.bus.dma.finish_beat(b.len, end) {
             if done.event {
@@ -403,13 +405,18 @@ impl Machine {
         for w in self.bus.eu.take_wakes() {
             self.wake(w);
         }
+        None
     }
 
-    /// Functional mode: complete every queued DMA transfer at once.
+    /// Functional mode: complete every queued DMA transfer at once. A copy that fails asks the
+    /// run to stop (transfers are checked when queued, so it does not).
     fn dma_drain(&mut self) {
         while let Some(b) = self.bus.dma.beat() {
-            if self.bus.dma_copy(b.tcdm, b.ext, b.len, b.to_l1).is_err() {
-                self.bus.dma.rejected += 1;
+            if let Err(f) = self.bus.dma_copy(b.tcdm, b.ext, b.len, b.to_l1) {
+                if let Some(e) = self.bus.dma.beat_fault(&b, f.addr) {
+                    self.bus.request_stop(Stop::Dma(e));
+                }
+                return;
             }
             if let Some(done) = self.bus.dma.finish_beat(b.len, b.at) {
                 if done.event {
@@ -630,6 +637,7 @@ impl Machine {
                 Stop::Tohost(v) if v & 1 == 1 => Exit::Fail(v >> 1),
                 Stop::Tohost(v) => Exit::HtifCommand(v),
                 Stop::Eoc(v) => Exit::Code(v),
+                Stop::Dma(e) => Exit::Dma(e),
             }),
         }
     }

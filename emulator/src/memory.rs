@@ -12,14 +12,15 @@
 //! accesses in hardware rather than trapping); an access that touches an unmapped byte faults.
 //!
 //! Exits: a store to the ELF's HTIF `tohost` word, or to the cluster control block's
-//! end-of-computation register, asks the run to stop (see [`Stop`]). Bytes stored to the console
+//! end-of-computation register, asks the run to stop (see [`Stop`]); so does a store that the DMA
+//! refuses (a transfer outside memory, see `devices::dma`). Bytes stored to the console
 //! register are collected as the program's output.
 //!
 //! The bus also tracks which 64-byte blocks hold predecoded code and reports stores into them (the run
 //! loop reads [`Bus::pop_dirty_code`] and drops the cached instructions at those addresses), so
 //! self-modifying code stays correct while data that shares a page with code costs little.
 
-use crate::devices::dma::Dma;
+use crate::devices::dma::{Dma, DmaError};
 use crate::devices::event_unit::{Access, EventUnit};
 use cost_models::memory_map as map;
 
@@ -37,13 +38,15 @@ pub const MARKER_END: u32 = map::PERIPH_BASE + map::CLUSTER_CTRL + 0xfc;
 /// gate, boot addresses).
 const CTRL_WORDS: usize = 32;
 
-/// Why the program asked the run to stop.
+/// Why the program asked the run to stop (or a device stopped it).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stop {
     /// A word written to `tohost`: 1 = pass, `(n << 1) | 1` = test `n` failed.
     Tohost(u32),
     /// A value written to the end-of-computation register: 0 = success.
     Eoc(u32),
+    /// The DMA refused a command or transfer.
+    Dma(DmaError),
 }
 
 /// What a region is.
@@ -214,11 +217,7 @@ impl Bus {
 
     /// Is `[addr, addr + len)` inside one RAM region?
     pub fn is_ram(&self, addr: u32, len: u32) -> bool {
-        self.regions.iter().any(|r| {
-            matches!(r.kind, Kind::Ram(_))
-                && addr >= r.base
-                && (addr as u64 + len as u64) <= r.base as u64 + r.size as u64
-        })
+        ram_range(&self.regions, addr as u64, addr as u64 + len as u64)
     }
 
     /// Load `size` (1, 2 or 4) bytes, little-endian, zero-extended.
@@ -487,10 +486,16 @@ impl Bus {
                 r != Access::Fault
             }
             o if (map::DMA_CORE..map::DMA_CORE + 0x400).contains(&o) => {
+                let regions = &self.regions;
                 let ok = self
                     .dma
-                    .store(core, o - map::DMA_CORE, val, self.now)
+                    .store(core, o - map::DMA_CORE, val, self.now, |s, e| {
+                        ram_range(regions, s, e)
+                    })
                     .is_some();
+                if let Some(e) = self.dma.error.take() {
+                    self.request_stop(Stop::Dma(e));
+                }
                 self.attention = true;
                 ok
             }
@@ -512,10 +517,19 @@ impl Bus {
         let bytes = self.read_bytes(src, len)?;
         self.write_bytes(dst, &bytes)?;
         for k in (0..len).step_by(2) {
-            self.note_code_write(dst + k);
+            self.note_code_write(dst.wrapping_add(k));
         }
         Ok(())
     }
+}
+
+/// Is `[start, end)` inside one RAM region of `regions`?
+fn ram_range(regions: &[Region], start: u64, end: u64) -> bool {
+    regions.iter().any(|r| {
+        matches!(r.kind, Kind::Ram(_))
+            && start >= r.base as u64
+            && end <= r.base as u64 + r.size as u64
+    })
 }
 
 #[inline(always)]

@@ -2,6 +2,7 @@
 //! per-region (marker) profile.
 
 use crate::counters::{Counters, RegionProfile};
+use crate::devices::dma::DmaError;
 use crate::isa::cause;
 
 /// How a run ended.
@@ -27,6 +28,8 @@ pub enum Exit {
     Deadlock { pc: Vec<u32> },
     /// `tohost` was written with an HTIF device command, which the emulator does not support.
     HtifCommand(u32),
+    /// The DMA refused a command or a transfer outside memory (`devices::dma`).
+    Dma(DmaError),
 }
 
 impl Exit {
@@ -63,6 +66,7 @@ impl std::fmt::Display for Exit {
                 write!(f, ")")
             }
             Exit::HtifCommand(v) => write!(f, "unsupported HTIF command 0x{v:08x} written to tohost"),
+            Exit::Dma(e) => write!(f, "{e}"),
         }
     }
 }

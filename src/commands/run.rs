@@ -3,11 +3,13 @@
 //!
 //! Exit status, like Spike's: 0 when the program passes (`tohost` = 1 or end-of-computation 0);
 //! the failing test number N for `FAIL test N` (capped at 255); the end-of-computation value for a
-//! non-zero exit code (capped at 255); 1 for an unhandled trap, the cycle limit or a deadlock;
-//! 2 for bad input (unreadable or malformed ELF, bad arguments).
+//! non-zero exit code (capped at 255); 1 for an unhandled trap, a DMA error (a transfer outside
+//! memory), the cycle limit or a deadlock; 2 for bad input (unreadable or malformed ELF, bad
+//! arguments).
 
 use anyhow::{Context, Result};
 use emulator::counters::{Counters, NAMES};
+use emulator::devices::dma::{DmaError, Side};
 use emulator::{Config, Exit, Machine, Outcome, Program, Tracer};
 use serde_json::json;
 use std::io::Write;
@@ -185,6 +187,28 @@ fn counters_json(c: &Counters) -> serde_json::Value {
     serde_json::Value::Object(m)
 }
 
+fn dma_json(e: &DmaError) -> serde_json::Value {
+    match *e {
+        DmaError::NotAllocated { core, word } => json!({"core": core, "command_word": word}),
+        DmaError::Bus {
+            transfer: t,
+            side,
+            start,
+            end,
+        } => {
+            let (side, row) = match side {
+                Side::Tcdm => ("tcdm", None),
+                Side::External(row) => ("external", row),
+            };
+            json!({
+                "core": t.core, "id": t.id, "to_l1": t.to_l1, "len": t.len, "tcdm": t.tcdm,
+                "ext": t.ext, "rows": t.rows.map(|(row, stride)| json!({"row": row, "stride": stride})),
+                "side": side, "row": row, "start": start, "end": end,
+            })
+        }
+    }
+}
+
 fn to_json(name: &str, o: &Outcome) -> serde_json::Value {
     let (status, detail) = match &o.exit {
         Exit::Pass => ("pass", json!(null)),
@@ -204,6 +228,7 @@ fn to_json(name: &str, o: &Outcome) -> serde_json::Value {
         Exit::MaxCycles(n) => ("max_cycles", json!({"max_cycles": n})),
         Exit::Deadlock { pc } => ("deadlock", json!({"pc": pc})),
         Exit::HtifCommand(v) => ("htif_command", json!({"tohost": v})),
+        Exit::Dma(e) => ("dma_error", dma_json(e)),
     };
     json!({
         "program": name,

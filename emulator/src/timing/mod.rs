@@ -262,9 +262,11 @@ impl ClusterTiming {
         let u = &mut self.units;
         let p = u.l2_port.request(0, at);
         let mut end = p;
-        let mut w = tcdm & !3;
-        while w < tcdm + len {
-            end = end.max(u.tcdm.request(tcdm_bank(w, map::L1_BANKS), p));
+        // In u64: a range that ends at 0xffffffff must not wrap (the DMA only queues transfers
+        // inside L1, so it does not come here).
+        let mut w = (tcdm & !3) as u64;
+        while w < tcdm as u64 + len as u64 {
+            end = end.max(u.tcdm.request(tcdm_bank(w as u32, map::L1_BANKS), p));
             w += 4;
         }
         end + 1
@@ -591,5 +593,29 @@ impl Banks {
         let g = self.request(b, t);
         self.hold(b, g + busy);
         g
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A beat whose TCDM range ends at 0xffffffff requests its words and returns (the word loop
+    /// used to wrap in u32 and never end); run in a thread so that a regression fails, not hangs.
+    #[test]
+    fn dma_beat_at_the_top_of_the_address_space_ends() {
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut t = ClusterTiming::new(1);
+            let _ = tx.send(t.dma_beat(10, 0xffff_fffd, 2));
+        });
+        let end = rx
+            .recv_timeout(std::time::Duration::from_secs(10))
+            .expect("dma_beat did not return");
+        // The port at 10, one word's bank at 10: the engine goes on at 11.
+        assert_eq!(end, 11);
+        let mut t = ClusterTiming::new(1);
+        // Two words: 0x1000_0004 and 0x1000_0008, in two banks granted at once.
+        assert_eq!(t.dma_beat(3, 0x1000_0006, 4), 4);
     }
 }
