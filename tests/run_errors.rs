@@ -211,3 +211,53 @@ fail:
         assert_eq!(run_lib(&elf, timing, 1), Exit::Code(0));
     }
 }
+
+/// Pushing to the dispatch FIFO with nobody popping stops the run at the FIFO's depth (it used to
+/// grow without bound: 700 MB in 10 M cycles); pushing and popping within the depth still works.
+#[test]
+fn dispatch_fifo_overflow_stops_the_run() {
+    let src = "    li t0, 0x10204080
+    li t1, 0x1ff
+    sw t1, 4(t0)
+1:  sw t1, 0(t0)
+    j 1b
+";
+    let elf = program("dispatch_flood", src);
+    let message = "dispatch FIFO overflow: core 0 pushed 0x000001ff while core 0 still had 8 \
+                   values not popped (the FIFO holds 8; the hardware would overwrite one)";
+    for timing in [true, false] {
+        assert_eq!(run_lib(&elf, timing, 1).to_string(), message);
+    }
+    for mode in [&["--functional"][..], &[][..]] {
+        let (code, end) = run_cli(&elf, mode);
+        assert_eq!((code, end.as_str()), (Some(1), message), "{mode:?}");
+    }
+    let out = mclsim(&["run", elf.to_str().unwrap(), "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["status"], "dispatch_overflow");
+    assert_eq!(v["detail"]["depth"], 8);
+
+    // Eight values fit: push 1..=8, pop them back in order.
+    let src = "    li t0, 0x10204080
+    li t1, 1
+    sw t1, 4(t0)
+    li t2, 9
+2:  sw t1, 0(t0)
+    addi t1, t1, 1
+    bne t1, t2, 2b
+    li t1, 1
+3:  lw t3, 0(t0)
+    bne t3, t1, fail
+    addi t1, t1, 1
+    bne t1, t2, 3b
+    j end
+fail:
+    li t0, 0x10200000
+    li t1, 7
+    sw t1, 0(t0)
+";
+    let elf = program("dispatch_eight", src);
+    for timing in [true, false] {
+        assert_eq!(run_lib(&elf, timing, 1), Exit::Code(0));
+    }
+}

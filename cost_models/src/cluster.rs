@@ -47,6 +47,11 @@ pub const ICACHE_REFILL: u64 = 19;
 pub const EU_SLEEP_REQUEST: u64 = 6;
 /// Cycles to re-clock a core once its event arrives (MODEL: 2).
 pub const EU_WAKEUP: u64 = 2;
+/// Values the event unit's dispatch FIFO holds for a core (RTL params: `DISP_FIFO_DEPTH` = 8 in
+/// the PULP event unit, `event_unit_top` of event_unit_flex, which `pulp_cluster` instantiates
+/// with its default; pulp-cluster-map.md). `hw_dispatch` has no overflow management: a push into
+/// a full FIFO overwrites a value not yet popped.
+pub const DISPATCH_FIFO_DEPTH: u32 = 8;
 /// Cycles from the last core reaching a hardware barrier to every participant running again,
 /// whatever the number of cores (MODEL / papers: about 11).
 pub const BARRIER: u64 = 11;

@@ -23,7 +23,8 @@
 //!
 //! A trap is delivered to `mtvec`; with `mtvec = 0` (its reset value) there is no handler and the
 //! run ends with a report. A DMA command or transfer that the DMA refuses (outside memory, see
-//! `devices::dma`) ends the run after the store that issued it, with [`Exit::Dma`].
+//! `devices::dma`) ends the run after the store that issued it, with [`Exit::Dma`]; so does a push
+//! to a full dispatch FIFO (`devices::event_unit`), with [`Exit::DispatchOverflow`].
 
 use crate::counters::Profile;
 use crate::decode_cache::{DecodeCache, SLOTS};
@@ -110,6 +111,7 @@ impl Machine {
         let cores = config
             .cores
             .clamp(1, cost_models::memory_map::CLUSTER_CORES);
+        bus.eu.set_present(cores as usize);
         Ok(Machine {
             harts: (0..cores).map(|c| Hart::new(program.entry, c)).collect(),
             bus,
@@ -638,6 +640,7 @@ impl Machine {
                 Stop::Tohost(v) => Exit::HtifCommand(v),
                 Stop::Eoc(v) => Exit::Code(v),
                 Stop::Dma(e) => Exit::Dma(e),
+                Stop::DispatchOverflow(o) => Exit::DispatchOverflow(o),
             }),
         }
     }

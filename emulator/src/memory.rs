@@ -13,7 +13,8 @@
 //!
 //! Exits: a store to the ELF's HTIF `tohost` word, or to the cluster control block's
 //! end-of-computation register, asks the run to stop (see [`Stop`]); so does a store that the DMA
-//! refuses (a transfer outside memory, see `devices::dma`). Bytes stored to the console
+//! refuses (a transfer outside memory, see `devices::dma`) or a push to a full dispatch FIFO
+//! (`devices::event_unit`). Bytes stored to the console
 //! register are collected as the program's output.
 //!
 //! The bus also tracks which 64-byte blocks hold predecoded code and reports stores into them (the run
@@ -21,7 +22,7 @@
 //! self-modifying code stays correct while data that shares a page with code costs little.
 
 use crate::devices::dma::{Dma, DmaError};
-use crate::devices::event_unit::{Access, EventUnit};
+use crate::devices::event_unit::{Access, DispatchOverflow, EventUnit};
 use cost_models::memory_map as map;
 
 /// Offset of the end-of-computation register in the cluster control block (pulp-cluster-map.md):
@@ -47,6 +48,8 @@ pub enum Stop {
     Eoc(u32),
     /// The DMA refused a command or transfer.
     Dma(DmaError),
+    /// A push to the event unit's dispatch FIFO found it full.
+    DispatchOverflow(DispatchOverflow),
 }
 
 /// What a region is.
@@ -483,6 +486,9 @@ impl Bus {
             }
             o if (map::EVENT_UNIT_CORE..map::EVENT_UNIT_CORE + 0x400).contains(&o) => {
                 let r = self.eu.store(core, o - map::EVENT_UNIT_CORE, val, self.now);
+                if let Some(o) = self.eu.overflow.take() {
+                    self.request_stop(Stop::DispatchOverflow(o));
+                }
                 r != Access::Fault
             }
             o if (map::DMA_CORE..map::DMA_CORE + 0x400).contains(&o) => {

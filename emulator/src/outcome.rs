@@ -3,6 +3,7 @@
 
 use crate::counters::{Counters, RegionProfile};
 use crate::devices::dma::DmaError;
+use crate::devices::event_unit::DispatchOverflow;
 use crate::isa::cause;
 
 /// How a run ended.
@@ -30,6 +31,9 @@ pub enum Exit {
     HtifCommand(u32),
     /// The DMA refused a command or a transfer outside memory (`devices::dma`).
     Dma(DmaError),
+    /// A push to the event unit's dispatch FIFO found a team core's FIFO full
+    /// (`devices::event_unit`).
+    DispatchOverflow(DispatchOverflow),
 }
 
 impl Exit {
@@ -67,6 +71,7 @@ impl std::fmt::Display for Exit {
             }
             Exit::HtifCommand(v) => write!(f, "unsupported HTIF command 0x{v:08x} written to tohost"),
             Exit::Dma(e) => write!(f, "{e}"),
+            Exit::DispatchOverflow(o) => write!(f, "{o}"),
         }
     }
 }

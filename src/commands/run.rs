@@ -4,8 +4,8 @@
 //! Exit status, like Spike's: 0 when the program passes (`tohost` = 1 or end-of-computation 0);
 //! the failing test number N for `FAIL test N` (capped at 255); the end-of-computation value for a
 //! non-zero exit code (capped at 255); 1 for an unhandled trap, a DMA error (a transfer outside
-//! memory), the cycle limit or a deadlock; 2 for bad input (unreadable or malformed ELF, bad
-//! arguments).
+//! memory), a dispatch FIFO overflow, the cycle limit or a deadlock; 2 for bad input (unreadable
+//! or malformed ELF, bad arguments).
 
 use anyhow::{Context, Result};
 use emulator::counters::{Counters, NAMES};
@@ -229,6 +229,11 @@ fn to_json(name: &str, o: &Outcome) -> serde_json::Value {
         Exit::Deadlock { pc } => ("deadlock", json!({"pc": pc})),
         Exit::HtifCommand(v) => ("htif_command", json!({"tohost": v})),
         Exit::Dma(e) => ("dma_error", dma_json(e)),
+        Exit::DispatchOverflow(o) => (
+            "dispatch_overflow",
+            json!({"core": o.core, "value": o.value, "full_core": o.full,
+                   "depth": cost_models::cluster::DISPATCH_FIFO_DEPTH}),
+        ),
     };
     json!({
         "program": name,

@@ -11,7 +11,7 @@
 //! | 0x28 | event buffer clear: a write clears those bits |
 //! | 0x38 | wait: a load sleeps the core until `buffer & mask != 0`, returns `buffer & mask` |
 //! | 0x3C | wait and clear: the same, then clears the returned bits |
-//! | 0x80 | dispatch FIFO: a store pushes a value to every core of the team; a load pops this core's next value, sleeping while there is none |
+//! | 0x80 | dispatch FIFO: a store pushes a value to every core of the team (8 values at most wait per core, see below); a load pops this core's next value, sleeping while there is none |
 //! | 0x84 | dispatch team configuration (core mask) |
 //! | 0xC0 + 4 n | hardware mutex n (0..7): a load takes it (sleeping while taken) and returns 0, a store releases it |
 //! | 0x100 + 4 e | trigger software event e (0..7): a store of a core mask sends event e to those cores |
@@ -27,6 +27,14 @@
 //! size. Dispatch values, software events and mutex hand-overs arrive one peripheral access
 //! (`PERIPH_LATENCY`) after the store that causes them.
 //!
+//! Dispatch FIFO depth: each core's FIFO holds `DISPATCH_FIFO_DEPTH` = 8 values (the PULP RTL's
+//! `DISP_FIFO_DEPTH`). The RTL has no overflow management, so on the chip a push into a full FIFO
+//! overwrites a value not yet popped and a worker later runs with the wrong entry or argument.
+//! Here a push while a core of the team (among the cores that exist) already holds 8 values is
+//! not made: it stops the run ([`DispatchOverflow`], `Exit::DispatchOverflow`) after the store.
+//! Values for cores that do not exist (a team mask wider than `--cores`) are not kept: nothing
+//! could pop them.
+//!
 //! The device does not own the cores' clocks: it answers each access from the accessing core's
 //! local time, and reports the cores to wake (with the cycle and the loaded value) to the machine.
 
@@ -41,6 +49,29 @@ pub const EVT_DISPATCH: u32 = 18;
 const BARRIERS: usize = 8;
 const MUTEXES: usize = 8;
 const NEVER: u64 = u64::MAX;
+
+/// A push to the dispatch FIFO that found a team core's FIFO full: `core` pushed `value` while
+/// core `full` held `DISPATCH_FIFO_DEPTH` values it had not popped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DispatchOverflow {
+    pub core: u32,
+    pub value: u32,
+    pub full: u32,
+}
+
+impl std::fmt::Display for DispatchOverflow {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "dispatch FIFO overflow: core {} pushed 0x{:08x} while core {} still had {d} values \
+             not popped (the FIFO holds {d}; the hardware would overwrite one)",
+            self.core,
+            self.value,
+            self.full,
+            d = cl::DISPATCH_FIFO_DEPTH
+        )
+    }
+}
 
 /// A core to wake: at cycle `at`, with `value` as the result of the load that slept.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -104,6 +135,10 @@ pub struct EventUnit {
     mutex_owner: [Option<u32>; MUTEXES],
     mutex_waiters: [Vec<u32>; MUTEXES],
     wakes: Vec<Wake>,
+    /// Cores that exist (the others receive no dispatch values).
+    present: usize,
+    /// A push refused by the last store; the bus takes it and stops the run.
+    pub overflow: Option<DispatchOverflow>,
     /// Cycle-stamped log of what happened, when enabled (tests).
     pub log: Option<Vec<String>>,
 }
@@ -125,8 +160,15 @@ impl EventUnit {
             mutex_owner: [None; MUTEXES],
             mutex_waiters: Default::default(),
             wakes: Vec::new(),
+            present: cores,
+            overflow: None,
             log: None,
         }
+    }
+
+    /// Only the first `n` cores exist (the machine runs fewer than the unit has views for).
+    pub fn set_present(&mut self, n: usize) {
+        self.present = n.min(self.cores.len());
     }
 
     fn note(&mut self, t: u64, core: u32, what: impl FnOnce() -> String) {
@@ -279,7 +321,7 @@ impl EventUnit {
             0x10 => self.cores[c].irq_mask &= !v,
             0x14 => self.cores[c].irq_mask |= v,
             0x28 => self.clear(c, v),
-            0x80 => self.push_dispatch(v, later),
+            0x80 => self.push_dispatch(c, v, later),
             0x84 => self.team = v,
             0xc0..0xe0 => self.unlock(c, ((off - 0xc0) / 4) as usize, later),
             0x100..0x120 => self.post(v, (off - 0x100) / 4, later),
@@ -310,8 +352,22 @@ impl EventUnit {
         }
     }
 
-    fn push_dispatch(&mut self, v: u32, at: u64) {
-        for c in 0..self.cores.len() {
+    /// Core `pusher` pushes `v`, arriving at `at`, to every core of the team (a full FIFO: the
+    /// push is refused, see the module docs).
+    fn push_dispatch(&mut self, pusher: usize, v: u32, at: u64) {
+        let team = self.team;
+        let full = (0..self.present).find(|&c| {
+            team & (1 << c) != 0 && self.cores[c].fifo.len() >= cl::DISPATCH_FIFO_DEPTH as usize
+        });
+        if let Some(full) = full {
+            self.overflow = Some(DispatchOverflow {
+                core: pusher as u32,
+                value: v,
+                full: full as u32,
+            });
+            return;
+        }
+        for c in 0..self.present {
             if self.team & (1 << c) == 0 {
                 continue;
             }
@@ -390,5 +446,65 @@ impl EventUnit {
     /// reports: the machine asks when every core sleeps.)
     pub fn waiting(&self, c: usize) -> bool {
         self.cores[c].waiting.is_some()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DEPTH: u32 = cl::DISPATCH_FIFO_DEPTH;
+
+    /// The dispatch FIFO holds DEPTH values per core; one more push is refused and reported, not
+    /// kept (the FIFO used to grow without bound).
+    #[test]
+    fn dispatch_fifo_has_a_fixed_depth() {
+        let mut eu = EventUnit::new(9);
+        eu.store(8, 0x84, 0b11, 0);
+        for v in 0..DEPTH {
+            assert_eq!(eu.store(8, 0x80, v, 10), Access::Done(0));
+            assert_eq!(eu.overflow, None);
+        }
+        // Core 1 pops one value: core 0's FIFO is still full.
+        assert_eq!(eu.load(1, 0x80, 100), Access::Done(0));
+        eu.store(8, 0x80, 99, 100);
+        let o = eu.overflow.take().unwrap();
+        assert_eq!(
+            o,
+            DispatchOverflow {
+                core: 8,
+                value: 99,
+                full: 0
+            }
+        );
+        assert_eq!(
+            o.to_string(),
+            "dispatch FIFO overflow: core 8 pushed 0x00000063 while core 0 still had 8 values not \
+             popped (the FIFO holds 8; the hardware would overwrite one)"
+        );
+        // The refused value reached nobody: core 1 still has the other DEPTH - 1 values.
+        for v in 1..DEPTH {
+            assert_eq!(eu.load(1, 0x80, 200), Access::Done(v));
+        }
+        assert_eq!(eu.load(1, 0x80, 200), Access::Sleep);
+        // Once core 0 has popped, the FIFO takes values again.
+        assert_eq!(eu.load(0, 0x80, 200), Access::Done(0));
+        eu.store(8, 0x80, 7, 300);
+        assert_eq!(eu.overflow, None);
+    }
+
+    /// Cores that do not exist receive no values (nothing could pop them), so a team mask wider
+    /// than the machine does not fill their FIFOs.
+    #[test]
+    fn absent_cores_receive_no_dispatch_values() {
+        let mut eu = EventUnit::new(9);
+        eu.set_present(1);
+        eu.store(0, 0x84, 0x1ff, 0);
+        for round in 0..3 * DEPTH {
+            eu.store(0, 0x80, round, 10);
+            assert_eq!(eu.overflow, None);
+            assert_eq!(eu.load(0, 0x80, 20), Access::Done(round));
+        }
+        assert!(eu.cores[1..].iter().all(|c| c.fifo.is_empty()));
     }
 }
