@@ -12,15 +12,17 @@
 //! accesses in hardware rather than trapping); an access that touches an unmapped byte faults.
 //!
 //! Exits: a store to the ELF's HTIF `tohost` word, or to the cluster control block's
-//! end-of-computation register, asks the run to stop (see [`Stop`]). Bytes stored to the console
+//! end-of-computation register, asks the run to stop (see [`Stop`]); so does a store that the DMA
+//! refuses (a transfer outside memory, see `devices::dma`) or a push to a full dispatch FIFO
+//! (`devices::event_unit`). Bytes stored to the console
 //! register are collected as the program's output.
 //!
 //! The bus also tracks which 64-byte blocks hold predecoded code and reports stores into them (the run
 //! loop reads [`Bus::pop_dirty_code`] and drops the cached instructions at those addresses), so
 //! self-modifying code stays correct while data that shares a page with code costs little.
 
-use crate::devices::dma::Dma;
-use crate::devices::event_unit::{Access, EventUnit};
+use crate::devices::dma::{Dma, DmaError};
+use crate::devices::event_unit::{Access, DispatchOverflow, EventUnit};
 use cost_models::memory_map as map;
 
 /// Offset of the end-of-computation register in the cluster control block (pulp-cluster-map.md):
@@ -37,13 +39,17 @@ pub const MARKER_END: u32 = map::PERIPH_BASE + map::CLUSTER_CTRL + 0xfc;
 /// gate, boot addresses).
 const CTRL_WORDS: usize = 32;
 
-/// Why the program asked the run to stop.
+/// Why the program asked the run to stop (or a device stopped it).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stop {
     /// A word written to `tohost`: 1 = pass, `(n << 1) | 1` = test `n` failed.
     Tohost(u32),
     /// A value written to the end-of-computation register: 0 = success.
     Eoc(u32),
+    /// The DMA refused a command or transfer.
+    Dma(DmaError),
+    /// A push to the event unit's dispatch FIFO found it full.
+    DispatchOverflow(DispatchOverflow),
 }
 
 /// What a region is.
@@ -124,7 +130,13 @@ pub struct Bus {
 
 impl Bus {
     /// The GAP9 cluster map, plus the test RAM at 0x80000000 of `test_ram` bytes (0 leaves it out).
+    /// `test_ram` must fit below the end of the address space (at most `TEST_RAM_MAX`, 2 GiB):
+    /// [`crate::Machine::new`] refuses larger sizes with an error before it builds the bus.
     pub fn gap9(test_ram: u32) -> Bus {
+        assert!(
+            test_ram <= map::TEST_RAM_MAX,
+            "test RAM of {test_ram} bytes does not fit at 0x80000000"
+        );
         let mut regions = vec![
             Region {
                 name: "L1",
@@ -208,11 +220,7 @@ impl Bus {
 
     /// Is `[addr, addr + len)` inside one RAM region?
     pub fn is_ram(&self, addr: u32, len: u32) -> bool {
-        self.regions.iter().any(|r| {
-            matches!(r.kind, Kind::Ram(_))
-                && addr >= r.base
-                && (addr as u64 + len as u64) <= r.base as u64 + r.size as u64
-        })
+        ram_range(&self.regions, addr as u64, addr as u64 + len as u64)
     }
 
     /// Load `size` (1, 2 or 4) bytes, little-endian, zero-extended.
@@ -478,13 +486,22 @@ impl Bus {
             }
             o if (map::EVENT_UNIT_CORE..map::EVENT_UNIT_CORE + 0x400).contains(&o) => {
                 let r = self.eu.store(core, o - map::EVENT_UNIT_CORE, val, self.now);
+                if let Some(o) = self.eu.overflow.take() {
+                    self.request_stop(Stop::DispatchOverflow(o));
+                }
                 r != Access::Fault
             }
             o if (map::DMA_CORE..map::DMA_CORE + 0x400).contains(&o) => {
+                let regions = &self.regions;
                 let ok = self
                     .dma
-                    .store(core, o - map::DMA_CORE, val, self.now)
+                    .store(core, o - map::DMA_CORE, val, self.now, |s, e| {
+                        ram_range(regions, s, e)
+                    })
                     .is_some();
+                if let Some(e) = self.dma.error.take() {
+                    self.request_stop(Stop::Dma(e));
+                }
                 self.attention = true;
                 ok
             }
@@ -506,10 +523,19 @@ impl Bus {
         let bytes = self.read_bytes(src, len)?;
         self.write_bytes(dst, &bytes)?;
         for k in (0..len).step_by(2) {
-            self.note_code_write(dst + k);
+            self.note_code_write(dst.wrapping_add(k));
         }
         Ok(())
     }
+}
+
+/// Is `[start, end)` inside one RAM region of `regions`?
+fn ram_range(regions: &[Region], start: u64, end: u64) -> bool {
+    regions.iter().any(|r| {
+        matches!(r.kind, Kind::Ram(_))
+            && start >= r.base as u64
+            && end <= r.base as u64 + r.size as u64
+    })
 }
 
 #[inline(always)]

@@ -2,6 +2,8 @@
 //! per-region (marker) profile.
 
 use crate::counters::{Counters, RegionProfile};
+use crate::devices::dma::DmaError;
+use crate::devices::event_unit::DispatchOverflow;
 use crate::isa::cause;
 
 /// How a run ended.
@@ -27,6 +29,11 @@ pub enum Exit {
     Deadlock { pc: Vec<u32> },
     /// `tohost` was written with an HTIF device command, which the emulator does not support.
     HtifCommand(u32),
+    /// The DMA refused a command or a transfer outside memory (`devices::dma`).
+    Dma(DmaError),
+    /// A push to the event unit's dispatch FIFO found a team core's FIFO full
+    /// (`devices::event_unit`).
+    DispatchOverflow(DispatchOverflow),
 }
 
 impl Exit {
@@ -63,6 +70,8 @@ impl std::fmt::Display for Exit {
                 write!(f, ")")
             }
             Exit::HtifCommand(v) => write!(f, "unsupported HTIF command 0x{v:08x} written to tohost"),
+            Exit::Dma(e) => write!(f, "{e}"),
+            Exit::DispatchOverflow(o) => write!(f, "{o}"),
         }
     }
 }

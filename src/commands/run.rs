@@ -3,11 +3,13 @@
 //!
 //! Exit status, like Spike's: 0 when the program passes (`tohost` = 1 or end-of-computation 0);
 //! the failing test number N for `FAIL test N` (capped at 255); the end-of-computation value for a
-//! non-zero exit code (capped at 255); 1 for an unhandled trap, the cycle limit or a deadlock;
-//! 2 for bad input (unreadable or malformed ELF, bad arguments).
+//! non-zero exit code (capped at 255); 1 for an unhandled trap, a DMA error (a transfer outside
+//! memory), a dispatch FIFO overflow, the cycle limit or a deadlock; 2 for bad input (unreadable
+//! or malformed ELF, bad arguments).
 
 use anyhow::{Context, Result};
 use emulator::counters::{Counters, NAMES};
+use emulator::devices::dma::{DmaError, Side};
 use emulator::{Config, Exit, Machine, Outcome, Program, Tracer};
 use serde_json::json;
 use std::io::Write;
@@ -24,8 +26,9 @@ pub struct Args {
     /// Stop the run after this many cycles.
     #[arg(long, default_value_t = 1_000_000_000)]
     max_cycles: u64,
-    /// Size in bytes of the RAM at 0x80000000 for RISC-V test programs (0 = none).
-    #[arg(long, default_value_t = cost_models::memory_map::TEST_RAM_SIZE)]
+    /// Size in bytes of the RAM at 0x80000000 for RISC-V test programs (0 = none; at most
+    /// 2147483648, 2 GiB, which reaches the end of the 32-bit address space).
+    #[arg(long, default_value_t = cost_models::memory_map::TEST_RAM_SIZE, value_parser = test_ram_size)]
     test_ram: u32,
     /// Print one line per executed instruction to stderr (pc, word, disassembly, registers written).
     #[arg(long)]
@@ -39,6 +42,17 @@ pub struct Args {
     /// Print the result as JSON.
     #[arg(long)]
     json: bool,
+}
+
+/// Parse `--test-ram`: a byte count that fits between 0x80000000 and the end of the address space.
+fn test_ram_size(s: &str) -> Result<u32, String> {
+    let max = cost_models::memory_map::TEST_RAM_MAX;
+    let n: u64 = s
+        .parse()
+        .map_err(|_| format!("not a byte count (0 to {max})"))?;
+    u32::try_from(n).ok().filter(|&n| n <= max).ok_or(format!(
+        "a test RAM at 0x80000000 can hold at most {max} bytes (2 GiB, up to the end of the 32-bit address space)"
+    ))
 }
 
 pub fn main(a: Args) -> Result<i32> {
@@ -173,6 +187,28 @@ fn counters_json(c: &Counters) -> serde_json::Value {
     serde_json::Value::Object(m)
 }
 
+fn dma_json(e: &DmaError) -> serde_json::Value {
+    match *e {
+        DmaError::NotAllocated { core, word } => json!({"core": core, "command_word": word}),
+        DmaError::Bus {
+            transfer: t,
+            side,
+            start,
+            end,
+        } => {
+            let (side, row) = match side {
+                Side::Tcdm => ("tcdm", None),
+                Side::External(row) => ("external", row),
+            };
+            json!({
+                "core": t.core, "id": t.id, "to_l1": t.to_l1, "len": t.len, "tcdm": t.tcdm,
+                "ext": t.ext, "rows": t.rows.map(|(row, stride)| json!({"row": row, "stride": stride})),
+                "side": side, "row": row, "start": start, "end": end,
+            })
+        }
+    }
+}
+
 fn to_json(name: &str, o: &Outcome) -> serde_json::Value {
     let (status, detail) = match &o.exit {
         Exit::Pass => ("pass", json!(null)),
@@ -192,6 +228,12 @@ fn to_json(name: &str, o: &Outcome) -> serde_json::Value {
         Exit::MaxCycles(n) => ("max_cycles", json!({"max_cycles": n})),
         Exit::Deadlock { pc } => ("deadlock", json!({"pc": pc})),
         Exit::HtifCommand(v) => ("htif_command", json!({"tohost": v})),
+        Exit::Dma(e) => ("dma_error", dma_json(e)),
+        Exit::DispatchOverflow(o) => (
+            "dispatch_overflow",
+            json!({"core": o.core, "value": o.value, "full_core": o.full,
+                   "depth": cost_models::cluster::DISPATCH_FIFO_DEPTH}),
+        ),
     };
     json!({
         "program": name,
