@@ -500,7 +500,7 @@ impl Bus {
                     })
                     .is_some();
                 if let Some(e) = self.dma.error.take() {
-                    self.request_stop(Stop::Dma(e));
+                    self.request_stop(Stop::Dma(*e));
                 }
                 self.attention = true;
                 ok

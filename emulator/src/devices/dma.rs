@@ -194,7 +194,9 @@ pub struct Dma {
     /// Cycle-stamped log of queued and finished transfers, when enabled (tests).
     pub log: Option<Vec<String>>,
     /// A command or transfer refused by the last store; the bus takes it and stops the run.
-    pub error: Option<DmaError>,
+    /// (Boxed: the DMA sits inside the bus, and the larger bus changed the code generated for the
+    /// fast timed loop, 235 to 242 host instructions per emulated instruction on 9 cores.)
+    pub error: Option<Box<DmaError>>,
 }
 
 impl Dma {
@@ -245,10 +247,10 @@ impl Dma {
             0x0 => {
                 let st = &mut self.staging[core];
                 let Some(id) = st.id else {
-                    self.error = Some(DmaError::NotAllocated {
+                    self.error = Some(Box::new(DmaError::NotAllocated {
                         core: core as u32,
                         word: v,
-                    });
+                    }));
                     return Some(());
                 };
                 st.words.push(v);
@@ -270,7 +272,7 @@ impl Dma {
                         start: now + cl::DMA_SETUP,
                     };
                     if let Err(e) = check(&t, ram) {
-                        self.error = Some(e);
+                        self.error = Some(Box::new(e));
                         return Some(());
                     }
                     self.busy |= 1 << id;
@@ -495,7 +497,7 @@ mod tests {
         for (cmd, tcdm, ext, side, start, end) in cases {
             let mut d = Dma::new(9);
             let id = push(&mut d, 1, cmd, tcdm, ext, 0);
-            let e = d.error.take().expect("refused");
+            let e = *d.error.take().expect("refused");
             let DmaError::Bus {
                 transfer: t,
                 side: s,
@@ -533,7 +535,7 @@ mod tests {
         for v in words {
             d.store(0, 0, v, 0, l2);
         }
-        let e = d.error.take().unwrap();
+        let e = *d.error.take().unwrap();
         assert!(matches!(
             e,
             DmaError::Bus {
@@ -559,7 +561,7 @@ mod tests {
             d.store(0, 0, v, 0, |_, _| true);
         }
         assert!(matches!(
-            d.error,
+            d.error.as_deref(),
             Some(DmaError::Bus {
                 side: Side::External(Some(4)),
                 end: 0x1_1c01_0008,
@@ -573,8 +575,8 @@ mod tests {
         let mut d = Dma::new(9);
         d.store(2, 0, (1 << 17) | 64, 5, l2);
         assert_eq!(
-            d.error,
-            Some(DmaError::NotAllocated {
+            d.error.as_deref(),
+            Some(&DmaError::NotAllocated {
                 core: 2,
                 word: (1 << 17) | 64
             })
