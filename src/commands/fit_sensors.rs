@@ -3,7 +3,7 @@
 //! `scenario::tof_model` and `scenario::odometry_model` come from this command run on
 //! `../shared/data/flights`). See `scenario::fit` for the method.
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use mclsim::scenario::fit::{fit_odometry, fit_tof, BIN};
 use serde_json::json;
 use std::path::PathBuf;
@@ -20,7 +20,8 @@ pub struct Args {
 pub fn main(a: Args) -> Result<i32> {
     let tof = fit_tof(&a.dir)?;
     let mut odo = vec![];
-    let mut dirs: Vec<_> = std::fs::read_dir(&a.dir)?
+    let mut dirs: Vec<_> = std::fs::read_dir(&a.dir)
+        .with_context(|| format!("cannot read directory {}", a.dir.display()))?
         .filter_map(|e| e.ok())
         .map(|e| e.path())
         .filter(|p| p.join("state_Vicon.csv").exists())

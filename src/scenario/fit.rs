@@ -8,8 +8,8 @@
 //! 1. the Vicon lag is the one of -200, -190, ..., 200 ms that minimizes the median absolute
 //!    residual of valid zones (status 5 or 9);
 //! 2. residuals (measured - true) of valid zones are binned by true range (0.5 m bins); per bin
-//!    the median is the bias and 1.4826 MAD the robust sigma; lines a + b d are fitted to both
-//!    over the bins, weighted by count; residuals beyond 5 sigma count as outliers (their rate
+//!    the median is the bias and 1.4826 MAD the robust sigma of the bins with at least 20 valid
+//!    residuals; lines a + b d are fitted to both over those bins, weighted by count; residuals beyond 5 sigma count as outliers (their rate
 //!    and the quantiles of their residuals are printed). Outliers beyond 1 m ("gross") are
 //!    another target than the panel: in these recordings they all come from two moments, the
 //!    drone 0.45 m from the panel reading 3.8 m (seeing past the finite panel) and the start
@@ -19,16 +19,20 @@
 //! 3. the status of the central zones is counted per 0.5 m bin: valid (5 or 9), usually valid
 //!    (6 or 10), no target (255), other invalid codes.
 //!
+//! Every approach recording must have the bodies "Drone" and "Surface"; the fit is an error if
+//! no valid sample is left or no bin has 20.
+//!
 //! **Odometry drift** (all recordings): the state estimate is aligned to Vicon at take-off by a
 //! 2D rigid transform (rotation = Vicon yaw - estimate yaw at take-off, translation = positions
 //! at take-off); over the flight, sampled every 100 ms: the scale error is the ratio of path
 //! lengths minus 1; the position drift rate is the standard deviation of the change of the
 //! position error over 1 s windows (per axis, pooled), divided by sqrt(1 s); the yaw drift is the
 //! slope of (estimate yaw - Vicon yaw) against time and the standard deviation of its 1 s
-//! changes.
+//! changes. The flight must last 1 s to 1 h ([`MIN_FLIGHT_MS`], [`MAX_FLIGHT_MS`]), which bounds
+//! the samples.
 
 use super::recording::{flight_span, line_fit, load, wrap, Recording};
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
 use std::path::Path;
 
 /// Central zones (rows 3-4, columns 3-4).
@@ -39,6 +43,15 @@ pub const BIN: f64 = 0.5;
 pub const BINS: usize = 8;
 /// Residuals larger than this (m) are another target than the panel, not sensor noise.
 pub const GROSS: f64 = 1.0;
+/// Valid residuals a range bin needs to enter the fit.
+pub const MIN_BIN_SAMPLES: usize = 20;
+/// Step of the odometry drift samples, ms.
+pub const ODOM_STEP_MS: f64 = 100.0;
+/// Longest flight the odometry fit accepts, ms (one hour; a Crazyflie flies about 7 minutes):
+/// bounds the samples taken every [`ODOM_STEP_MS`].
+pub const MAX_FLIGHT_MS: f64 = 3_600_000.0;
+/// Shortest flight the odometry fit accepts, ms: one 1 s drift window.
+pub const MIN_FLIGHT_MS: f64 = 1_000.0;
 
 fn median(v: &mut [f64]) -> f64 {
     if v.is_empty() {
@@ -110,14 +123,18 @@ pub struct TofFit {
 /// with 'A').
 pub fn fit_tof(dir: &Path) -> Result<TofFit> {
     let mut recs = vec![];
-    let mut names: Vec<_> = std::fs::read_dir(dir)?
+    let mut names: Vec<_> = std::fs::read_dir(dir)
+        .with_context(|| format!("cannot read directory {}", dir.display()))?
         .filter_map(|e| e.ok())
         .filter(|e| e.path().is_dir() && e.file_name().to_string_lossy().starts_with('A'))
         .map(|e| e.path())
         .collect();
     names.sort();
     for p in &names {
-        recs.push(load(p, 0.0)?);
+        let r = load(p, 0.0)?;
+        r.require_body("Drone")?;
+        r.require_body("Surface")?;
+        recs.push(r);
     }
     if recs.is_empty() {
         bail!("{}: no approach recordings (A*)", dir.display());
@@ -139,6 +156,13 @@ pub fn fit_tof(dir: &Path) -> Result<TofFit> {
     }
     let lag = best.1;
     let all = samples(lag);
+    if !all.iter().any(|s| is_valid(s.2)) {
+        bail!(
+            "{}: no valid samples: no ToF frame of the approach recordings lies in the flight (Vicon \"Drone\" above 0.2 m) with a true range of 0.2-4 m to \"Surface\" and a central zone of valid status (5 or 9)",
+            dir.display()
+        );
+    }
+    let mut fullest = 0;
     let mut fit = TofFit {
         lag_ms: lag,
         ..Default::default()
@@ -167,7 +191,8 @@ pub fn fit_tof(dir: &Path) -> Result<TofFit> {
             .filter(|s| is_valid(s.2))
             .map(|s| s.1)
             .collect();
-        if res.len() < 20 {
+        fullest = fullest.max(res.len());
+        if res.len() < MIN_BIN_SAMPLES {
             continue;
         }
         let med = median(&mut res.clone());
@@ -178,6 +203,12 @@ pub fn fit_tof(dir: &Path) -> Result<TofFit> {
         ss.push(sigma);
         ws.push(res.len() as f64);
         res.clear();
+    }
+    if xs.is_empty() {
+        bail!(
+            "{}: too few valid samples: the range fit needs a {BIN} m bin with {MIN_BIN_SAMPLES} valid zone samples, the fullest has {fullest}",
+            dir.display()
+        );
     }
     // Weighted lines: repeat each bin's point in proportion to its count (integer weights).
     let rep = |v: &[f64]| -> Vec<f64> {
@@ -249,9 +280,7 @@ pub fn fit_odometry(dir: &Path, lag_ms: f64) -> Result<OdomFit> {
         .unwrap_or_default()
         .to_string_lossy()
         .into_owned();
-    let Some(v) = rec.body("Drone") else {
-        bail!("{}: no Vicon body \"Drone\"", dir.display());
-    };
+    let v = rec.require_body("Drone")?;
     let Some((t0, t1)) = flight_span(v, 0.2) else {
         bail!("{}: no flight (Vicon z never above 0.2 m)", dir.display());
     };
@@ -260,7 +289,16 @@ pub fn fit_odometry(dir: &Path, lag_ms: f64) -> Result<OdomFit> {
     let (s, c) = rot.sin_cos();
     let (ex0, ey0) = (e.at(t0, 0), e.at(t0, 1));
     let (vx0, vy0) = (v.at(t0, 0), v.at(t0, 1));
-    let dt = 100.0;
+    if !(MIN_FLIGHT_MS..=MAX_FLIGHT_MS).contains(&(t1 - t0)) {
+        bail!(
+            "{}: flight of {} s; the odometry fit needs {} to {} s",
+            dir.display(),
+            (t1 - t0) * 1e-3,
+            MIN_FLIGHT_MS * 1e-3,
+            MAX_FLIGHT_MS * 1e-3
+        );
+    }
+    let dt = ODOM_STEP_MS;
     let n = ((t1 - t0) / dt) as usize;
     let mut err = vec![];
     let mut yaw_err = vec![];

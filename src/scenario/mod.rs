@@ -23,3 +23,13 @@ pub mod recording;
 pub mod sequence;
 pub mod tof_model;
 pub mod trajectory;
+
+/// A number for an error message: as written for ordinary magnitudes, in exponent form beyond
+/// 1e9 (so 1e300 prints as `1e300`, not 301 digits).
+pub(crate) fn show(v: f64) -> String {
+    if v.is_finite() && v.abs() >= 1e9 {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}

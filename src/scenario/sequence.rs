@@ -281,9 +281,7 @@ pub fn write(seq: &Sequence, path: &Path) -> Result<()> {
 /// frame: give a map in that frame to localize in it). There is no rear sensor.
 pub fn import_recording(dir: &Path) -> Result<Sequence> {
     let rec = load(dir, VICON_LAG_MS)?;
-    let v = rec
-        .body("Drone")
-        .ok_or_else(|| anyhow!("{}: no Vicon body \"Drone\"", dir.display()))?;
+    let v = rec.require_body("Drone")?;
     let (t0, t1) = flight_span(v, 0.2)
         .ok_or_else(|| anyhow!("{}: no flight (Vicon z never above 0.2 m)", dir.display()))?;
     let mut frames = vec![];
