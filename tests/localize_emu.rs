@@ -36,3 +36,71 @@ fn emulated_localization_equals_native() {
         assert!(updates >= 3, "too few updates to compare: {line}");
     }
 }
+
+/// Odometry that turns infinite (possible in memory, refused in sequence files) makes NaN poses
+/// on both sides; the cluster's canonical NaN and the host's default NaN have different bits
+/// but are the same result, not a mismatch.
+#[test]
+fn nan_poses_compare_equal_across_platforms() {
+    use kernels::params::MclParams;
+    use kernels::variant::Variant;
+    use mclsim::eval::emu_check::check;
+    use mclsim::eval::runner::{RunConfig, World};
+    use mclsim::eval::scenarios::standard;
+    use mclsim::scenario::maze::world;
+    let map = world();
+    let mut seq = standard(&map, 0).truncated(3.0);
+    for f in &mut seq.frames[20..] {
+        f.odom.x = f32::INFINITY;
+    }
+    let params = MclParams::default();
+    let w = World::new(map, params.r_max).unwrap();
+    let cfg = RunConfig {
+        particles: 64,
+        variant: Variant::Fp32,
+        sensors: 2,
+        seed: 1,
+        params,
+        beams_per_sensor: 8,
+        tracking: false,
+    };
+    let r = check(&w, &seq, &cfg).unwrap();
+    assert!(r.updates >= 2, "{r:?}");
+}
+
+/// A sequence too short to update on, or one that never passes the update gate, says which.
+#[test]
+fn emulated_check_says_why_there_is_no_update() {
+    use kernels::params::MclParams;
+    use kernels::variant::Variant;
+    use mclsim::eval::emu_check::check;
+    use mclsim::eval::runner::{RunConfig, World};
+    use mclsim::eval::scenarios::standard;
+    use mclsim::scenario::maze::world;
+    let map = world();
+    let seq = standard(&map, 0);
+    let params = MclParams::default();
+    let w = World::new(map, params.r_max).unwrap();
+    let cfg = RunConfig {
+        particles: 64,
+        variant: Variant::Fp32,
+        sensors: 2,
+        seed: 1,
+        params,
+        beams_per_sensor: 8,
+        tracking: false,
+    };
+    let one = seq.truncated(0.01);
+    let e = check(&w, &one, &cfg).unwrap_err().to_string();
+    assert!(e.contains("seq0: 1 frame(s)"), "{e}");
+    let mut still = seq.truncated(2.0);
+    let start = still.frames[0].odom;
+    for f in &mut still.frames {
+        f.odom = start;
+    }
+    let e = check(&w, &still, &cfg).unwrap_err().to_string();
+    assert!(
+        e.contains("no filter update in") && e.contains("update gate"),
+        "{e}"
+    );
+}

@@ -1,13 +1,26 @@
 //! `mclsim localize --engine emu`: the same localization run on the emulated GAP9 cluster (the
 //! MCL firmware on 8 workers), checked bit for bit against the native run that `localize`
-//! reports: every update's pose, and the final particles against the host kernels.
+//! reports: every update's pose, and the final particles against the host kernels. Values
+//! compare by their bits, except that any NaN equals any NaN: the RISC-V cluster returns the
+//! canonical NaN (0x7fc00000) where the host's x86 FPU returns its default NaN (0xffc00000),
+//! so their bits differ for the same computation.
 
 use super::runner::{initial_particles, run, updates, RunConfig, World};
 use crate::mcl::{run_emulated, run_native, Inputs, MapInput, RunConfig as McRun, StepData};
 use crate::scenario::sequence::Sequence;
 use anyhow::{anyhow, bail, Result};
 use kernels::map::OccupancyGrid;
+use kernels::particles::Pose;
 use mailbox::{MapPlacement, ParticlePlacement};
+
+/// The bits of `x` for comparison, every NaN mapped to the canonical NaN (see the module doc).
+pub fn same_bits(x: f32) -> u32 {
+    if x.is_nan() {
+        f32::NAN.to_bits()
+    } else {
+        x.to_bits()
+    }
+}
 
 /// What the check compared.
 #[derive(Clone, Debug, PartialEq)]
@@ -28,8 +41,22 @@ pub fn check(world: &World, seq: &Sequence, cfg: &RunConfig) -> Result<EmuCheck>
         .into_iter()
         .map(|(increment, beams)| StepData { increment, beams })
         .collect();
+    if seq.frames.len() < 2 {
+        bail!(
+            "{}: {} frame(s): no odometry increment, so no filter update to run",
+            seq.name,
+            seq.frames.len()
+        );
+    }
     if steps.is_empty() {
-        bail!("the sequence has no filter update (the drone never moved past the gate)");
+        bail!(
+            "{}: no filter update in {} frames ({:.1} s): the odometry never moves more than {} m or turns more than {} rad from its first pose (the update gate)",
+            seq.name,
+            seq.frames.len(),
+            seq.duration(),
+            cfg.params.d_xy,
+            cfg.params.d_theta
+        );
     }
     let inputs = Inputs {
         map,
@@ -60,18 +87,21 @@ pub fn check(world: &World, seq: &Sequence, cfg: &RunConfig) -> Result<EmuCheck>
     }
     .map_err(|e| anyhow!("emulated run: {e}"))?;
     let native = run_native(&mc, &inputs).map_err(|e| anyhow!("native run: {e}"))?;
-    let bits = |p: &kernels::particles::Pose| [p.x, p.y, p.yaw].map(f32::to_bits);
+    let bits = |p: &Pose| [p.x, p.y, p.yaw].map(same_bits);
+    let hex = |p: &Option<Pose>| p.map(|p| [p.x, p.y, p.yaw].map(f32::to_bits));
     for (k, (e, n)) in emu.steps.iter().zip(&native.steps).enumerate() {
         if e.pose.map(|p| bits(&p)) != n.pose.map(|p| bits(&p)) {
             bail!(
-                "update {k}: emulated pose {:?} differs from native {:?}",
+                "update {k}: emulated pose {:?} (bits {:x?}) differs from native {:?} (bits {:x?})",
                 e.pose,
-                n.pose
+                hex(&e.pose),
+                n.pose,
+                hex(&n.pose)
             );
         }
     }
     for (i, (e, n)) in emu.particles.iter().zip(&native.particles).enumerate() {
-        let b = |p: &kernels::particles::Particle| (bits(&p.pose), p.w.to_bits());
+        let b = |p: &kernels::particles::Particle| (bits(&p.pose), same_bits(p.w));
         if b(e) != b(n) {
             bail!("particle {i} differs after the run: emulated {e:?}, native {n:?}");
         }
