@@ -1,5 +1,6 @@
 //! `mclsim localize` and `mclsim fit-sensors` on bad input: one error line, exit status 2.
 
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn mclsim(args: &[&str]) -> (i32, String, String) {
@@ -14,9 +15,30 @@ fn mclsim(args: &[&str]) -> (i32, String, String) {
     )
 }
 
+/// A fresh directory under the tests' temporary directory (target/tmp).
+fn tmp(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-{name}"));
+    std::fs::remove_dir_all(&d).ok();
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// `args` fails with exit status 2 and one `error:` line containing every one of `want`, before
+/// printing anything on stdout.
+fn fails(args: &[&str], want: &[&str]) {
+    let (code, out, err) = mclsim(args);
+    assert_eq!(code, 2, "{args:?}: {out}{err}");
+    assert!(out.is_empty(), "{args:?} printed {out}");
+    assert!(err.starts_with("error: "), "{args:?}: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    for w in want {
+        assert!(err.contains(w), "{args:?}: {err} should contain {w:?}");
+    }
+}
+
 #[test]
 fn bad_input_is_one_error_line() {
-    let dir = std::env::temp_dir().join(format!("mclsim-cli-{}", std::process::id()));
+    let dir = tmp("cli");
     std::fs::create_dir_all(&dir).unwrap();
     let yaml = dir.join("bad.yaml");
     std::fs::write(
@@ -116,7 +138,7 @@ fn short_localize_prints_json_rows() {
 
 #[test]
 fn written_scenario_localizes_like_the_in_memory_one() {
-    let dir = std::env::temp_dir().join(format!("mclsim-scen-{}", std::process::id()));
+    let dir = tmp("scen");
     let d = dir.display().to_string();
     let (code, _, err) = mclsim(&["localize", "--write-scenario", &d, "--sequences", "0"]);
     assert_eq!(code, 0, "{err}");
@@ -141,4 +163,181 @@ fn written_scenario_localizes_like_the_in_memory_one() {
     assert_eq!((c1, c2), (0, 0), "{e1} {e2}");
     assert_eq!(a, b);
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn empty_runs_are_errors_not_zero_percent() {
+    let base = [
+        "localize",
+        "--particles",
+        "256",
+        "--variant",
+        "fp32",
+        "--sequences",
+        "0",
+    ];
+    for m in ["nan", "0", "-1", "inf"] {
+        let arg = format!("--max-seconds={m}");
+        let mut a = base.to_vec();
+        a.extend(["--seeds", "1", &arg]);
+        fails(&a, &["--max-seconds", "positive"]);
+    }
+    let mut a = base.to_vec();
+    a.extend(["--seeds", "0"]);
+    fails(&a, &["--seeds 0"]);
+    // 0.01 s of a 15 Hz sequence is one frame.
+    let mut a = base.to_vec();
+    a.extend(["--seeds", "1", "--max-seconds", "0.01"]);
+    fails(&a, &["seq0: 1 frame(s) in the first 0.01 s"]);
+    a.extend(["--engine", "emu"]);
+    fails(&a, &["seq0: 1 frame(s) in the first 0.01 s"]);
+}
+
+#[test]
+fn bad_sequence_files_name_file_line_and_field() {
+    let dir = tmp("seqs");
+    let d = dir.display().to_string();
+    let (code, _, err) = mclsim(&["localize", "--write-scenario", &d, "--sequences", "0"]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(dir.join("seq0.csv")).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let (head, rows) = (&lines[..2], &lines[2..302]);
+    let set = |row: &str, k: usize, v: &str| {
+        let mut f: Vec<&str> = row.split(',').collect();
+        f[k] = v;
+        f.join(",")
+    };
+    let yaml = dir.join("maze.yaml").display().to_string();
+    type Edit = Box<dyn Fn(usize, &str) -> Option<String>>;
+    let cases: Vec<(&str, Edit, Vec<&str>)> = vec![
+        ("header_only", Box::new(|_, _| None), vec!["no frames"]),
+        (
+            "one_frame",
+            Box::new(|i, r| (i == 0).then(|| r.into())),
+            vec!["only 1 frame"],
+        ),
+        (
+            "t_nan_first",
+            Box::new(move |i, r| Some(if i == 0 { set(r, 0, "nan") } else { r.into() })),
+            vec!["line 3: field 1 (t_s) is NaN"],
+        ),
+        (
+            "t_nan_then_backwards",
+            Box::new(move |i, r| Some(if i == 150 { set(r, 0, "NaN") } else { r.into() })),
+            vec!["line 153: field 1 (t_s) is NaN"],
+        ),
+        (
+            "t_huge",
+            Box::new(move |i, r| Some(set(r, 0, &format!("{:e}", 1e300 * (i + 1) as f64)))),
+            vec!["line 3: field 1 (t_s) = 1e300 s is beyond"],
+        ),
+        (
+            "gt_nan",
+            Box::new(move |_, r| Some(set(r, 1, "nan"))),
+            vec!["line 3: field 2 (gt_x) is NaN"],
+        ),
+        (
+            "gt_inf",
+            Box::new(move |_, r| Some(set(r, 3, "-inf"))),
+            vec!["line 3: field 4 (gt_yaw) is -inf"],
+        ),
+        (
+            "odom_nan",
+            Box::new(move |i, r| Some(if i >= 20 { set(r, 4, "NaN") } else { r.into() })),
+            vec!["line 23: field 5 (odom_x) is NaN"],
+        ),
+        (
+            "odom_inf",
+            Box::new(move |i, r| Some(if i >= 20 { set(r, 5, "inf") } else { r.into() })),
+            vec!["line 23: field 6 (odom_y) is inf"],
+        ),
+        (
+            "odom_1e39",
+            Box::new(move |i, r| Some(if i >= 20 { set(r, 6, "1e39") } else { r.into() })),
+            vec!["line 23: field 7 (odom_yaw) = 1e39 does not fit in f32"],
+        ),
+        (
+            "dist_nan",
+            Box::new(move |i, r| {
+                Some(if i == 4 {
+                    set(r, 7 + 128 + 3, "nan")
+                } else {
+                    r.into()
+                })
+            }),
+            vec!["line 7: field 139 (r_d3) is NaN"],
+        ),
+        (
+            "gt_empty",
+            Box::new(move |_, r| Some(set(&set(&set(r, 1, ""), 2, ""), 3, ""))),
+            vec!["no ground truth", "nothing to score"],
+        ),
+    ];
+    for (name, edit, want) in cases {
+        let sub = dir.join(name);
+        std::fs::create_dir_all(&sub).unwrap();
+        let mut out: Vec<String> = head.iter().map(|l| l.to_string()).collect();
+        out.extend(rows.iter().enumerate().filter_map(|(i, r)| edit(i, r)));
+        let file = sub.join("s.csv");
+        std::fs::write(&file, out.join("\n") + "\n").unwrap();
+        let sd = sub.display().to_string();
+        let file = file.display().to_string();
+        let mut want = want;
+        want.push(&file);
+        let args = [
+            "localize",
+            "--map",
+            &yaml,
+            "--sequence-dir",
+            &sd,
+            "--particles",
+            "256",
+            "--variant",
+            "fp32",
+            "--seeds",
+            "1",
+        ];
+        fails(&args, &want);
+        if name == "gt_empty" {
+            // The emulated check needs no ground truth; tracking needs it at the start.
+            let mut emu = args.to_vec();
+            emu.extend(["--engine", "emu", "--max-seconds", "2"]);
+            let (code, out, err) = mclsim(&emu);
+            assert_eq!(code, 0, "{out}{err}");
+            let mut tr = args.to_vec();
+            tr.extend(["--engine", "emu", "--tracking"]);
+            fails(&tr, &["--tracking", "first frame's ground truth", &file]);
+        }
+    }
+}
+
+#[test]
+fn unusable_paths_are_named_before_any_work() {
+    let dir = tmp("paths");
+    let file = dir.join("afile");
+    std::fs::write(&file, "x").unwrap();
+    let f = file.display().to_string();
+    fails(
+        &[
+            "localize",
+            "--particles",
+            "64",
+            "--variant",
+            "fp32",
+            "--seeds",
+            "1",
+            "--sequences",
+            "0",
+            "--max-seconds",
+            "2",
+            "--plots",
+            &f,
+        ],
+        &["--plots", &f, "not a directory"],
+    );
+    fails(
+        &["fit-sensors", "/nonexistent-mclsim"],
+        &["cannot read directory /nonexistent-mclsim"],
+    );
+    fails(&["fit-sensors", &f], &["cannot read directory", &f]);
 }

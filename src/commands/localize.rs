@@ -20,7 +20,7 @@
 //! `--sequence-dir` localizes recorded or user sequences (format: `scenario::sequence`) in a
 //! user map; `--write-scenario DIR` writes the maze map (PGM + YAML) and the standard sequences.
 
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use kernels::params::{Anneal, MclParams};
 use kernels::variant::Variant;
@@ -149,6 +149,12 @@ pub fn main(a: Args) -> Result<i32> {
     if !(a.sigma_obs > 0.0 && a.sigma_obs.is_finite()) {
         bail!("--sigma-obs must be positive");
     }
+    if let Some(m) = a.max_seconds.filter(|m| !(*m > 0.0 && m.is_finite())) {
+        bail!("--max-seconds {m}: expected a positive number of seconds");
+    }
+    if a.seeds == 0 {
+        bail!("--seeds 0: expected at least 1 seed per sequence");
+    }
     let map = match &a.map {
         Some(p) => read_map(p)?,
         None => match a.world.as_str() {
@@ -157,7 +163,8 @@ pub fn main(a: Args) -> Result<i32> {
             w => bail!("--world {w:?}: expected maze or real"),
         },
     };
-    let mut seqs: Vec<Sequence> = match &a.sequence_dir {
+    // The sequences and, for messages, where each comes from.
+    let (mut seqs, sources): (Vec<Sequence>, Vec<String>) = match &a.sequence_dir {
         Some(d) => {
             let mut files: Vec<_> = std::fs::read_dir(d)
                 .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", d.display()))?
@@ -168,12 +175,23 @@ pub fn main(a: Args) -> Result<i32> {
             if files.is_empty() {
                 bail!("{}: no *.csv sequence files", d.display());
             }
-            files
+            let seqs = files
                 .iter()
                 .map(|f| sequence::read(f))
-                .collect::<Result<_>>()?
+                .collect::<Result<_>>()?;
+            (
+                seqs,
+                files.iter().map(|f| f.display().to_string()).collect(),
+            )
         }
-        None => standard_set(&map, &parse_indices(&a.sequences)?),
+        None => {
+            let seqs = standard_set(&map, &parse_indices(&a.sequences)?);
+            let names = seqs
+                .iter()
+                .map(|s| format!("standard sequence {}", s.name))
+                .collect();
+            (seqs, names)
+        }
     };
     if let Some(dir) = &a.write_scenario {
         write_map(&map, dir, "maze")?;
@@ -190,6 +208,15 @@ pub fn main(a: Args) -> Result<i32> {
     if let Some(m) = a.max_seconds {
         seqs = seqs.iter().map(|s| s.truncated(m)).collect();
     }
+    check_sequences(&seqs, &sources, a.max_seconds, !emu, a.tracking)?;
+    // The figures' directory, before the runs (it would fail only after them).
+    if let Some(dir) = a.plots.as_ref().filter(|_| !emu) {
+        if dir.exists() && !dir.is_dir() {
+            bail!("--plots {}: exists and is not a directory", dir.display());
+        }
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("--plots: cannot create {}", dir.display()))?;
+    }
     let params = MclParams {
         sigma_obs: a.sigma_obs,
         anneal,
@@ -200,6 +227,7 @@ pub fn main(a: Args) -> Result<i32> {
         return emu_check(&a, &world, &seqs, &variants, params);
     }
     let mut jobs = vec![];
+    // Every list is non-empty (clap and the checks above), so there is at least one run.
     for &p in &a.particles {
         for &v in &variants {
             for &s in &a.sensors {
@@ -210,6 +238,9 @@ pub fn main(a: Args) -> Result<i32> {
                 }
             }
         }
+    }
+    if jobs.is_empty() {
+        bail!("no runs to make");
     }
     // Largest runs first so the pool stays busy at the end.
     jobs.sort_by_key(|j| std::cmp::Reverse(j.0));
@@ -292,7 +323,6 @@ pub fn main(a: Args) -> Result<i32> {
         }
     }
     if let Some(dir) = &a.plots {
-        std::fs::create_dir_all(dir)?;
         let rows: Vec<plots::Row> = configs
             .iter()
             .map(|c| {
@@ -310,14 +340,17 @@ pub fn main(a: Args) -> Result<i32> {
                 }
             })
             .collect();
-        plots::accuracy_figures(dir, &rows)?;
+        plots::accuracy_figures(dir, &rows)
+            .with_context(|| format!("cannot write the figures into {}", dir.display()))?;
         // Fig. 1: the first run of the largest configuration with the most sensors.
         if let Some(r) = results
             .iter()
             .filter(|r| r.0 .3 == 0 && r.0 .4 == 0)
             .max_by_key(|r| (r.0 .2, r.0 .0))
         {
-            plots::trajectory_figure(&dir.join("trajectory.svg"), &world.map, &seqs[0], &r.2)?;
+            let path = dir.join("trajectory.svg");
+            plots::trajectory_figure(&path, &world.map, &seqs[0], &r.2)
+                .with_context(|| format!("cannot write {}", path.display()))?;
         }
         eprintln!("wrote figures into {}", dir.display());
     }
@@ -367,6 +400,37 @@ fn emu_check(
         }
     }
     Ok(0)
+}
+
+/// Every sequence (after `--max-seconds`) needs 2 frames to run on; scoring (`score`) needs
+/// ground truth in some frame, `--tracking` in the first. `sources` name the sequences.
+fn check_sequences(
+    seqs: &[Sequence],
+    sources: &[String],
+    max_seconds: Option<f64>,
+    score: bool,
+    tracking: bool,
+) -> Result<()> {
+    for (s, src) in seqs.iter().zip(sources) {
+        let n = s.frames.len();
+        if n < 2 {
+            match max_seconds {
+                Some(m) => bail!(
+                    "{src}: {n} frame(s) in the first {m} s (--max-seconds): a run needs at least 2"
+                ),
+                None => bail!("{src}: {n} frame(s): a run needs at least 2"),
+            }
+        }
+        if score && s.frames.iter().all(|f| f.truth.is_none()) {
+            bail!(
+                "{src}: no ground truth (gt_x, gt_y, gt_yaw are empty in every frame): nothing to score the localization against (--engine emu needs none)"
+            );
+        }
+        if tracking && s.frames[0].truth.is_none() {
+            bail!("{src}: --tracking starts around the first frame's ground truth, which is empty");
+        }
+    }
+    Ok(())
 }
 
 /// `FACTOR,UPDATES` of `--anneal`.

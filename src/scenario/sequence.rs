@@ -17,10 +17,15 @@
 //! distances in mm of the 64 zones (row-major, row 0 top, column 0 left seen from behind the
 //! sensor); `f_s*`/`r_s*`: VL53L5CX target status (5 and 9 valid, 255 no target). A sensor that
 //! is absent has all 128 of its fields empty.
+//!
+//! Every number must be finite; `t_s` within +-1e10 s ([`MAX_TIME_S`]); poses must fit in f32;
+//! distances in 0..=32767, statuses in 0..=255. A file needs at least 2 frames. A malformed
+//! row is an error naming its line and field (number and header name).
 
 use super::map_io::Map;
 use super::odometry_model::Odometry;
 use super::recording::{flight_span, load};
+use super::show;
 use super::tof_model::{simulate_frame, SimRng, RATE_HZ};
 use anyhow::{anyhow, bail, Context, Result};
 use kernels::particles::Pose;
@@ -125,14 +130,8 @@ pub fn to_csv(seq: &Sequence) -> String {
     let mut s = String::new();
     s.push_str(MAGIC);
     s.push('\n');
-    s.push_str("t_s,gt_x,gt_y,gt_yaw,odom_x,odom_y,odom_yaw");
-    for p in ["f", "r"] {
-        for k in ["d", "s"] {
-            for z in 0..ZONES {
-                let _ = write!(s, ",{p}_{k}{z}");
-            }
-        }
-    }
+    let header: Vec<String> = (0..7 + 4 * ZONES).map(field_name).collect();
+    s.push_str(&header.join(","));
     s.push('\n');
     for f in &seq.frames {
         let _ = write!(s, "{}", f.t);
@@ -161,7 +160,28 @@ pub fn to_csv(seq: &Sequence) -> String {
     s
 }
 
-/// Parse the CSV text of a sequence named `name`.
+/// Largest |t_s| accepted, s (about 317 years: a flight clock or Unix time in seconds).
+pub const MAX_TIME_S: f64 = 1e10;
+
+/// The header name of field `i` (0-based) of a row: `t_s`, ..., `odom_yaw`, `f_d0`, ...,
+/// `r_s63`.
+pub fn field_name(i: usize) -> String {
+    const FIRST: [&str; 7] = [
+        "t_s", "gt_x", "gt_y", "gt_yaw", "odom_x", "odom_y", "odom_yaw",
+    ];
+    if let Some(n) = FIRST.get(i) {
+        return n.to_string();
+    }
+    let k = i - FIRST.len();
+    let sensor = if k < 2 * ZONES { "f" } else { "r" };
+    let kind = if k % (2 * ZONES) < ZONES { "d" } else { "s" };
+    format!("{sensor}_{kind}{}", k % ZONES)
+}
+
+/// Parse the CSV text of a sequence named `name`. Every malformed row is an error naming its
+/// line and field: numbers must be finite, `t_s` within +-[`MAX_TIME_S`] and increasing,
+/// poses representable in f32, distances in 0..=32767 mm and statuses in 0..=255; a sequence
+/// needs at least 2 frames (the first is the odometry reference of the first update).
 pub fn from_csv(name: &str, text: &str) -> Result<Sequence> {
     let mut lines = text.lines().enumerate();
     match lines.next() {
@@ -172,6 +192,7 @@ pub fn from_csv(name: &str, text: &str) -> Result<Sequence> {
     let mut frames: Vec<Frame> = vec![];
     let mut header_seen = false;
     for (ln, line) in lines {
+        let ln = ln + 1;
         let line = line.trim_end();
         if line.starts_with('#') || line.is_empty() {
             continue;
@@ -184,45 +205,57 @@ pub fn from_csv(name: &str, text: &str) -> Result<Sequence> {
         }
         let f: Vec<&str> = line.split(',').collect();
         if f.len() != ncols {
-            bail!("line {}: {} fields, expected {ncols}", ln + 1, f.len());
+            bail!("line {ln}: {} fields, expected {ncols}", f.len());
         }
+        let field = |i: usize| format!("field {} ({})", i + 1, field_name(i));
         let num = |i: usize| -> Result<f64> {
-            f[i].trim().parse::<f64>().map_err(|_| {
-                anyhow!(
-                    "line {}: field {} is {:?}, not a number",
-                    ln + 1,
-                    i + 1,
-                    f[i]
-                )
-            })
+            let v: f64 = f[i]
+                .trim()
+                .parse()
+                .map_err(|_| anyhow!("line {ln}: {} is {:?}, not a number", field(i), f[i]))?;
+            if !v.is_finite() {
+                bail!("line {ln}: {} is {v}, not a finite number", field(i));
+            }
+            Ok(v)
         };
-        let opt = |i: usize| -> Result<Option<f64>> {
+        let single = |i: usize| -> Result<f32> {
+            let v = num(i)?;
+            if !(v as f32).is_finite() {
+                bail!("line {ln}: {} = {} does not fit in f32", field(i), show(v));
+            }
+            Ok(v as f32)
+        };
+        let opt = |i: usize| -> Result<Option<f32>> {
             if f[i].trim().is_empty() {
                 Ok(None)
             } else {
-                num(i).map(Some)
+                single(i).map(Some)
             }
         };
         let t = num(0)?;
-        if frames.last().is_some_and(|p| t <= p.t) {
-            bail!("line {}: time {t} does not increase", ln + 1);
+        if t.abs() > MAX_TIME_S {
+            bail!(
+                "line {ln}: {} = {} s is beyond +-{MAX_TIME_S:e} s",
+                field(0),
+                show(t)
+            );
+        }
+        if let Some(p) = frames.last().filter(|p| t <= p.t) {
+            bail!(
+                "line {ln}: time {} does not increase (the previous frame is at {})",
+                show(t),
+                show(p.t)
+            );
         }
         let truth = match (opt(1)?, opt(2)?, opt(3)?) {
-            (Some(x), Some(y), Some(yaw)) => Some(Pose {
-                x: x as f32,
-                y: y as f32,
-                yaw: yaw as f32,
-            }),
+            (Some(x), Some(y), Some(yaw)) => Some(Pose { x, y, yaw }),
             (None, None, None) => None,
-            _ => bail!(
-                "line {}: ground truth must have all three fields or none",
-                ln + 1
-            ),
+            _ => bail!("line {ln}: ground truth must have all three fields or none"),
         };
         let odom = Pose {
-            x: num(4)? as f32,
-            y: num(5)? as f32,
-            yaw: num(6)? as f32,
+            x: single(4)?,
+            y: single(5)?,
+            yaw: single(6)?,
         };
         let sensor = |base: usize| -> Result<Option<TofFrame>> {
             if f[base..base + 2 * ZONES]
@@ -233,12 +266,21 @@ pub fn from_csv(name: &str, text: &str) -> Result<Sequence> {
             }
             let mut fr = TofFrame::default();
             for z in 0..ZONES {
-                let d = num(base + z)?;
-                let s = num(base + ZONES + z)?;
-                if !(0.0..=32767.0).contains(&d) || !(0.0..=255.0).contains(&s) {
+                let (di, si) = (base + z, base + ZONES + z);
+                let d = num(di)?;
+                let s = num(si)?;
+                if !(0.0..=32767.0).contains(&d) {
                     bail!(
-                        "line {}: zone {z} distance {d} or status {s} out of range",
-                        ln + 1
+                        "line {ln}: {} = {} is out of range 0..=32767",
+                        field(di),
+                        show(d)
+                    );
+                }
+                if !(0.0..=255.0).contains(&s) {
+                    bail!(
+                        "line {ln}: {} = {} is out of range 0..=255",
+                        field(si),
+                        show(s)
                     );
                 }
                 fr.distance_mm[z] = d as i16;
@@ -255,6 +297,13 @@ pub fn from_csv(name: &str, text: &str) -> Result<Sequence> {
             front,
             rear,
         });
+    }
+    match frames.len() {
+        0 => bail!("no frames: a sequence needs at least 2 (the first is the odometry reference)"),
+        1 => {
+            bail!("only 1 frame: a sequence needs at least 2 (the first is the odometry reference)")
+        }
+        _ => {}
     }
     Ok(Sequence {
         name: name.to_string(),
