@@ -123,6 +123,53 @@ fn malformed_files_give_one_clear_error() {
         let e = parse_yaml(text).unwrap_err().to_string();
         assert!(e.contains(want), "{e:?} should mention {want:?}");
     }
+    let more: &[(&str, &str)] = &[
+        (
+            "image: a.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nresolution: 7\n",
+            "YAML line 4: duplicate key `resolution` (first on line 2)",
+        ),
+        (
+            "image:\nresolution: 0.05\norigin: [0, 0, 0]\n",
+            "YAML line 1: image is empty",
+        ),
+        (
+            "image: \"\" # none\nresolution: 0.05\norigin: [0, 0, 0]\n",
+            "YAML line 1: image is empty",
+        ),
+        (
+            "image: \"a.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+            "YAML line 1: image: the quote \" is not closed",
+        ),
+        (
+            "image: 'a.pgm' b\nresolution: 0.05\norigin: [0, 0, 0]\n",
+            "YAML line 1: image: text after the closing quote",
+        ),
+        (
+            "image: a.pgm\nresolution: x # m\norigin: [0, 0, 0]\n",
+            "YAML line 2: resolution is \"x\", not a number",
+        ),
+    ];
+    for (text, want) in more {
+        let e = parse_yaml(text).unwrap_err().to_string();
+        assert!(e.contains(want), "{e:?} should mention {want:?}");
+    }
     let missing = read_map(std::path::Path::new("/nonexistent/map.yaml")).unwrap_err();
     assert!(format!("{missing:#}").contains("cannot read"));
+}
+
+#[test]
+fn yaml_comments_and_quotes() {
+    let y = |t: &str| parse_yaml(t).unwrap();
+    let tail = "resolution: 0.05 # metres\norigin: [1, 2, 0] # corner\n# the end\n";
+    for (image, want) in [
+        ("\"my#map.pgm\"", "my#map.pgm"),
+        ("'my #map.pgm' # quoted", "my #map.pgm"),
+        ("my#map.pgm", "my#map.pgm"),
+        ("map.pgm # plain", "map.pgm"),
+        ("\"map.pgm\"", "map.pgm"),
+    ] {
+        let m = y(&format!("image: {image}\n{tail}"));
+        assert_eq!(m.image, want, "{image}");
+        assert_eq!((m.resolution, m.origin), (0.05, (1.0, 2.0)));
+    }
 }

@@ -5,11 +5,13 @@
 //! ROS's world convention, y up); the PGM stores row 0 at the top, so rows are flipped on read
 //! and write.
 //!
-//! Supported YAML: one `key: value` per line, `#` comments, these keys only:
+//! Supported YAML: one `key: value` per line, each key at most once, `#` comments (at the start
+//! of a line or after whitespace, outside quotes: `"my#map.pgm"` and `my#map.pgm` are file
+//! names), values plain or in single or double quotes (no escapes), these keys only:
 //!
 //! | key | meaning |
 //! |---|---|
-//! | `image` | PGM path, relative to the YAML file (required) |
+//! | `image` | PGM path, relative to the YAML file (required, not empty) |
 //! | `resolution` | metres per cell (required) |
 //! | `origin` | `[x, y, yaw]` of the lower-left pixel's outer corner; yaw must be 0 (required) |
 //! | `negate` | 0 or 1 (default 0) |
@@ -158,48 +160,99 @@ pub struct MapYaml {
     pub free_thresh: f32,
 }
 
-fn parse_f32(key: &str, v: &str) -> Result<f32> {
+fn parse_f32(ln: usize, key: &str, v: &str) -> Result<f32> {
     let x: f32 = v
         .trim()
         .parse()
-        .map_err(|_| anyhow!("YAML: {key} is {v:?}, not a number"))?;
+        .map_err(|_| anyhow!("YAML line {ln}: {key} is {v:?}, not a number"))?;
     if !x.is_finite() {
-        bail!("YAML: {key} is not finite");
+        bail!("YAML line {ln}: {key} is not finite");
     }
     Ok(x)
 }
 
-/// Parse the supported subset of map_server YAML (see the module doc).
+/// `text` up to its comment: a `#` at the start or after whitespace (YAML's rule; `a#b` is one
+/// scalar).
+fn uncomment(text: &str) -> &str {
+    let mut prev_space = true;
+    for (i, c) in text.char_indices() {
+        if c == '#' && prev_space {
+            return &text[..i];
+        }
+        prev_space = c.is_whitespace();
+    }
+    text
+}
+
+/// The scalar of a value as written after `key:` on line `ln`: inside its quotes if it starts
+/// with `"` or `'` (a `#` inside is part of it; after the closing quote only a comment may
+/// follow), else up to its comment, trimmed.
+fn scalar(ln: usize, key: &str, value: &str) -> Result<String> {
+    let v = value.trim_start();
+    let Some(q) = v.chars().next().filter(|&c| c == '"' || c == '\'') else {
+        return Ok(uncomment(v).trim().to_string());
+    };
+    let inner = &v[1..];
+    let end = inner
+        .find(q)
+        .ok_or_else(|| anyhow!("YAML line {ln}: {key}: the quote {q} is not closed"))?;
+    if !uncomment(&inner[end + 1..]).trim().is_empty() {
+        bail!("YAML line {ln}: {key}: text after the closing quote");
+    }
+    Ok(inner[..end].to_string())
+}
+
+/// Parse the supported subset of map_server YAML (see the module doc). A key may appear once.
 pub fn parse_yaml(text: &str) -> Result<MapYaml> {
     let (mut image, mut resolution, mut origin) = (None, None, None);
     let (mut negate, mut occ, mut free) = (false, 0.65f32, 0.196f32);
-    for (ln, raw) in text.lines().enumerate() {
-        let line = raw.split('#').next().unwrap_or("").trim();
-        if line.is_empty() || line == "---" {
+    let mut seen: Vec<(String, usize)> = vec![];
+    for (i, raw) in text.lines().enumerate() {
+        let ln = i + 1;
+        if uncomment(raw).trim().is_empty() || raw.trim() == "---" {
             continue;
         }
-        let (key, value) = line
+        let (key, value) = raw
             .split_once(':')
-            .ok_or_else(|| anyhow!("YAML line {}: expected `key: value`, got {raw:?}", ln + 1))?;
+            .filter(|(k, _)| uncomment(k) == *k)
+            .ok_or_else(|| anyhow!("YAML line {ln}: expected `key: value`, got {raw:?}"))?;
         let key = key.trim();
-        let value = value.trim();
+        let value = scalar(ln, key, value)?;
+        let value = value.as_str();
+        if let Some((_, first)) = seen.iter().find(|(k, _)| k == key) {
+            bail!("YAML line {ln}: duplicate key `{key}` (first on line {first})");
+        }
+        seen.push((key.to_string(), ln));
         match key {
-            "image" => image = Some(value.trim_matches(|c| c == '"' || c == '\'').to_string()),
-            "resolution" => resolution = Some(parse_f32(key, value)?),
+            "image" => {
+                if value.is_empty() {
+                    bail!("YAML line {ln}: image is empty (it must name the PGM file)");
+                }
+                image = Some(value.to_string())
+            }
+            "resolution" => resolution = Some((parse_f32(ln, key, value)?, ln)),
             "origin" => {
                 let inner = value
                     .strip_prefix('[')
                     .and_then(|v| v.strip_suffix(']'))
-                    .ok_or_else(|| anyhow!("YAML: origin must be [x, y, yaw], got {value:?}"))?;
+                    .ok_or_else(|| {
+                        anyhow!("YAML line {ln}: origin must be [x, y, yaw], got {value:?}")
+                    })?;
                 let v: Vec<f32> = inner
                     .split(',')
-                    .map(|s| parse_f32("origin", s))
+                    .map(|s| parse_f32(ln, "origin", s))
                     .collect::<Result<_>>()?;
                 if v.len() != 3 {
-                    bail!("YAML: origin must have 3 numbers [x, y, yaw], got {}", v.len());
+                    bail!(
+                        "YAML line {ln}: origin must have 3 numbers [x, y, yaw], got {}",
+                        v.len()
+                    );
                 }
                 if v[2] != 0.0 {
-                    bail!("YAML: origin yaw {} not supported (rotated maps); use 0", v[2]);
+                    bail!(
+                        "YAML line {ln}: origin yaw {} not supported (rotated maps); use 0",
+                        v[2]
+                    );
                 }
                 origin = Some((v[0], v[1]));
             }
@@ -207,27 +260,26 @@ pub fn parse_yaml(text: &str) -> Result<MapYaml> {
                 negate = match value {
                     "0" | "false" => false,
                     "1" | "true" => true,
-                    _ => bail!("YAML: negate must be 0 or 1, got {value:?}"),
+                    _ => bail!("YAML line {ln}: negate must be 0 or 1, got {value:?}"),
                 }
             }
-            "occupied_thresh" => occ = parse_f32(key, value)?,
-            "free_thresh" => free = parse_f32(key, value)?,
+            "occupied_thresh" => occ = parse_f32(ln, key, value)?,
+            "free_thresh" => free = parse_f32(ln, key, value)?,
             "mode" => {
                 if value != "trinary" {
-                    bail!("YAML: mode {value:?} not supported (trinary only)");
+                    bail!("YAML line {ln}: mode {value:?} not supported (trinary only)");
                 }
             }
             _ => bail!(
-                "YAML line {}: unsupported key {key:?} (supported: image, resolution, origin, negate, occupied_thresh, free_thresh, mode)",
-                ln + 1
+                "YAML line {ln}: unsupported key {key:?} (supported: image, resolution, origin, negate, occupied_thresh, free_thresh, mode)"
             ),
         }
     }
     let image = image.ok_or_else(|| anyhow!("YAML: missing key `image`"))?;
-    let resolution = resolution.ok_or_else(|| anyhow!("YAML: missing key `resolution`"))?;
+    let (resolution, rl) = resolution.ok_or_else(|| anyhow!("YAML: missing key `resolution`"))?;
     let origin = origin.ok_or_else(|| anyhow!("YAML: missing key `origin`"))?;
     if resolution <= 0.0 {
-        bail!("YAML: resolution must be positive, got {resolution}");
+        bail!("YAML line {rl}: resolution must be positive, got {resolution}");
     }
     if !(0.0..=1.0).contains(&free) || !(0.0..=1.0).contains(&occ) || free > occ {
         bail!("YAML: need 0 <= free_thresh ({free}) <= occupied_thresh ({occ}) <= 1");
