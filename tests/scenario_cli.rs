@@ -268,6 +268,16 @@ fn bad_sequence_files_name_file_line_and_field() {
             vec!["line 7: field 139 (r_d3) is NaN"],
         ),
         (
+            "gt_outside_map",
+            Box::new(move |_, r| Some(set(&set(r, 1, "100"), 2, "-100"))),
+            vec!["no ground-truth pose lies inside the map"],
+        ),
+        (
+            "odom_still",
+            Box::new(move |_, r| Some(set(&set(&set(r, 4, "0"), 5, "0"), 6, "0"))),
+            vec!["no filter update in 300 frames", "update gate"],
+        ),
+        (
             "gt_empty",
             Box::new(move |_, r| Some(set(&set(&set(r, 1, ""), 2, ""), 3, ""))),
             vec!["no ground truth", "nothing to score"],

@@ -19,16 +19,23 @@
 //! By default the six standard simulated sequences run in the maze map; `--map` with
 //! `--sequence-dir` localizes recorded or user sequences (format: `scenario::sequence`) in a
 //! user map; `--write-scenario DIR` writes the maze map (PGM + YAML) and the standard sequences.
+//!
+//! A run that could only report an empty 0 % is refused before any run, with one error line
+//! naming the sequence: fewer than 2 frames (after `--max-seconds`, which must be positive),
+//! no ground truth or none inside the map, or no filter update (the odometry never passes the
+//! update gate); so are `--seeds 0` and a `--plots` path that is not a directory.
 
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
+use kernels::gate::UpdateGate;
 use kernels::params::{Anneal, MclParams};
+use kernels::particles::Pose;
 use kernels::variant::Variant;
 use mclsim::eval::metrics::{convergence_curve, evaluate, summarize, RunMetrics};
 use mclsim::eval::plots;
 use mclsim::eval::runner::{run, RunConfig, World, DEFAULT_SIGMA_OBS};
 use mclsim::eval::scenarios::{standard_set, COUNT};
-use mclsim::scenario::map_io::{read_map, write_map};
+use mclsim::scenario::map_io::{read_map, write_map, Map};
 use mclsim::scenario::maze::{real_only, world};
 use mclsim::scenario::sequence::{self, Sequence};
 use rayon::prelude::*;
@@ -208,7 +215,12 @@ pub fn main(a: Args) -> Result<i32> {
     if let Some(m) = a.max_seconds {
         seqs = seqs.iter().map(|s| s.truncated(m)).collect();
     }
-    check_sequences(&seqs, &sources, a.max_seconds, !emu, a.tracking)?;
+    let params = MclParams {
+        sigma_obs: a.sigma_obs,
+        anneal,
+        ..MclParams::default()
+    };
+    check_sequences(&a, &seqs, &sources, !emu, &map, &params)?;
     // The figures' directory, before the runs (it would fail only after them).
     if let Some(dir) = a.plots.as_ref().filter(|_| !emu) {
         if dir.exists() && !dir.is_dir() {
@@ -217,11 +229,6 @@ pub fn main(a: Args) -> Result<i32> {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("--plots: cannot create {}", dir.display()))?;
     }
-    let params = MclParams {
-        sigma_obs: a.sigma_obs,
-        anneal,
-        ..MclParams::default()
-    };
     let world = World::new(map, params.r_max)?;
     if emu {
         return emu_check(&a, &world, &seqs, &variants, params);
@@ -402,32 +409,55 @@ fn emu_check(
     Ok(0)
 }
 
-/// Every sequence (after `--max-seconds`) needs 2 frames to run on; scoring (`score`) needs
-/// ground truth in some frame, `--tracking` in the first. `sources` name the sequences.
+/// What a sequence (after `--max-seconds`) needs: 2 frames to run on; to be scored natively
+/// (`score`), ground truth in some frame, some of it inside the map, and a filter update (the
+/// odometry passing the update gate); `--tracking`, ground truth in the first frame. `sources`
+/// name the sequences.
 fn check_sequences(
+    a: &Args,
     seqs: &[Sequence],
     sources: &[String],
-    max_seconds: Option<f64>,
     score: bool,
-    tracking: bool,
+    map: &Map,
+    params: &MclParams,
 ) -> Result<()> {
     for (s, src) in seqs.iter().zip(sources) {
         let n = s.frames.len();
         if n < 2 {
-            match max_seconds {
+            match a.max_seconds {
                 Some(m) => bail!(
                     "{src}: {n} frame(s) in the first {m} s (--max-seconds): a run needs at least 2"
                 ),
                 None => bail!("{src}: {n} frame(s): a run needs at least 2"),
             }
         }
-        if score && s.frames.iter().all(|f| f.truth.is_none()) {
+        if a.tracking && s.frames[0].truth.is_none() {
+            bail!("{src}: --tracking starts around the first frame's ground truth, which is empty");
+        }
+        if !score {
+            continue;
+        }
+        let truth: Vec<Pose> = s.frames.iter().filter_map(|f| f.truth).collect();
+        if truth.is_empty() {
             bail!(
                 "{src}: no ground truth (gt_x, gt_y, gt_yaw are empty in every frame): nothing to score the localization against (--engine emu needs none)"
             );
         }
-        if tracking && s.frames[0].truth.is_none() {
-            bail!("{src}: --tracking starts around the first frame's ground truth, which is empty");
+        let g = map.geometry;
+        if truth.iter().all(|p| g.cell_of(p.x, p.y).is_none()) {
+            bail!(
+                "{src}: no ground-truth pose lies inside the map ({} x {} cells of {} m from ({}, {})): are the map and the sequence in the same frame?",
+                g.width, g.height, g.resolution, g.origin_x, g.origin_y
+            );
+        }
+        let mut gate = UpdateGate::from_params(s.frames[0].odom, params);
+        if !s.frames[1..].iter().any(|f| gate.check(f.odom).is_some()) {
+            bail!(
+                "{src}: no filter update in {n} frames ({:.1} s): the odometry never moves more than {} m or turns more than {} rad from its first pose (the update gate)",
+                s.duration(),
+                params.d_xy,
+                params.d_theta
+            );
         }
     }
     Ok(())
