@@ -254,7 +254,24 @@ fn bad_sequence_files_name_file_line_and_field() {
         (
             "odom_1e39",
             Box::new(move |i, r| Some(if i >= 20 { set(r, 6, "1e39") } else { r.into() })),
-            vec!["line 23: field 7 (odom_yaw) = 1e39 does not fit in f32"],
+            vec!["line 23: field 7 (odom_yaw) = 1e39 is beyond +-1e4"],
+        ),
+        (
+            // Finite in f32, but an f32 that large no longer resolves the increments.
+            "odom_huge",
+            Box::new(move |i, r| Some(if i >= 20 { set(r, 4, "1e30") } else { r.into() })),
+            vec!["line 23: field 5 (odom_x) = 1e30 is beyond +-1e4"],
+        ),
+        (
+            "no_sensors",
+            Box::new(move |_, r| {
+                let mut f: Vec<&str> = r.split(',').collect();
+                for v in &mut f[7..] {
+                    *v = "";
+                }
+                Some(f.join(","))
+            }),
+            vec!["no ToF data", "all 300 frames are empty"],
         ),
         (
             "dist_nan",
@@ -350,4 +367,63 @@ fn unusable_paths_are_named_before_any_work() {
         &["cannot read directory /nonexistent-mclsim"],
     );
     fails(&["fit-sensors", &f], &["cannot read directory", &f]);
+}
+
+#[test]
+fn map_geometries_the_filter_cannot_use_are_refused() {
+    let dir = tmp("map-geometry");
+    let d = dir.display().to_string();
+    let (code, _, err) = mclsim(&["localize", "--write-scenario", &d, "--sequences", "0"]);
+    assert_eq!(code, 0, "{err}");
+    let yaml = std::fs::read_to_string(dir.join("maze.yaml")).unwrap();
+    let seqs = dir.join("seqs");
+    std::fs::create_dir_all(&seqs).unwrap();
+    std::fs::copy(dir.join("seq0.csv"), seqs.join("seq0.csv")).unwrap();
+    let seqs = seqs.display().to_string();
+    for (resolution, origin, want) in [
+        (
+            "1e-45",
+            "[0, 0, 0]",
+            "map resolution 1e-45 m per cell: expected 0.001 to 1.5 m",
+        ),
+        ("0.0005", "[0, 0, 0]", "map resolution 0.0005 m per cell"),
+        ("2", "[0, 0, 0]", "map resolution 2 m per cell"),
+        (
+            "0.05",
+            "[1e30, 0, 0]",
+            "map origin (1e30, 0) m: a corner lies 1e30 m from (0, 0)",
+        ),
+    ] {
+        let text: String = yaml
+            .lines()
+            .map(|l| {
+                if l.starts_with("resolution:") {
+                    format!("resolution: {resolution}\n")
+                } else if l.starts_with("origin:") {
+                    format!("origin: {origin}\n")
+                } else {
+                    format!("{l}\n")
+                }
+            })
+            .collect();
+        let map = dir.join("odd.yaml");
+        std::fs::write(&map, text).unwrap();
+        let map = map.display().to_string();
+        fails(
+            &[
+                "localize",
+                "--map",
+                &map,
+                "--sequence-dir",
+                &seqs,
+                "--particles",
+                "64",
+                "--variant",
+                "fp32",
+                "--seeds",
+                "1",
+            ],
+            &[want],
+        );
+    }
 }

@@ -33,11 +33,12 @@ use kernels::particles::Pose;
 use kernels::variant::Variant;
 use mclsim::eval::metrics::{convergence_curve, evaluate, summarize, RunMetrics};
 use mclsim::eval::plots;
-use mclsim::eval::runner::{run, RunConfig, World, DEFAULT_SIGMA_OBS};
+use mclsim::eval::runner::{check_geometry, run, RunConfig, World, DEFAULT_SIGMA_OBS};
 use mclsim::eval::scenarios::{standard_set, COUNT};
 use mclsim::scenario::map_io::{read_map, write_map, Map};
 use mclsim::scenario::maze::{real_only, world};
 use mclsim::scenario::sequence::{self, Sequence};
+use mclsim::scenario::show;
 use rayon::prelude::*;
 use serde_json::json;
 use std::path::PathBuf;
@@ -220,6 +221,7 @@ pub fn main(a: Args) -> Result<i32> {
         anneal,
         ..MclParams::default()
     };
+    check_geometry(&map.geometry, params.r_max)?;
     check_sequences(&a, &seqs, &sources, !emu, &map, &params)?;
     // The figures' directory, before the runs (it would fail only after them).
     if let Some(dir) = a.plots.as_ref().filter(|_| !emu) {
@@ -447,7 +449,11 @@ fn check_sequences(
         if truth.iter().all(|p| g.cell_of(p.x, p.y).is_none()) {
             bail!(
                 "{src}: no ground-truth pose lies inside the map ({} x {} cells of {} m from ({}, {})): are the map and the sequence in the same frame?",
-                g.width, g.height, g.resolution, g.origin_x, g.origin_y
+                g.width,
+                g.height,
+                show(g.resolution),
+                show(g.origin_x),
+                show(g.origin_y)
             );
         }
         let mut gate = UpdateGate::from_params(s.frames[0].odom, params);

@@ -11,6 +11,7 @@
 
 use crate::scenario::map_io::Map;
 use crate::scenario::sequence::Sequence;
+use crate::scenario::show;
 use kernels::driver::{run_step, DrawSplit, StepInput, StepScratch};
 use kernels::edt::{distance_transform, scratch_len};
 use kernels::fp16::F16;
@@ -41,9 +42,12 @@ pub struct World {
 }
 
 impl World {
-    /// Prepare `map` with truncation distance `r_max`.
+    /// Prepare `map` with truncation distance `r_max`. Its cells must be at least
+    /// [`MIN_RESOLUTION`] and at most `r_max` wide, and its corners within [`MAX_CORNER_CELLS`]
+    /// cells of the origin of the coordinates.
     pub fn new(map: Map, r_max: f32) -> anyhow::Result<World> {
         let g = map.geometry;
+        check_geometry(&g, r_max)?;
         let grid = OccupancyGrid::new(g, &map.cells).map_err(|e| anyhow::anyhow!("map: {e:?}"))?;
         let mut scratch = vec![0u32; scratch_len(&g)];
         let mut dist_f32 = vec![0f32; DistanceMap::<f32>::storage_len(&g)];
@@ -66,6 +70,41 @@ impl World {
             r_max,
         })
     }
+}
+
+/// Finest map cell accepted, m: the VL53L5CX reports whole millimetres, so finer cells resolve
+/// nothing more (and they keep the cell size a normal f32).
+pub const MIN_RESOLUTION: f32 = 1e-3;
+
+/// Farthest a map corner may lie from (0, 0), in cells: the kernels compute positions in f32,
+/// which resolves 1/8 of a cell up to 2^20 cells from 0.
+pub const MAX_CORNER_CELLS: f64 = (1u64 << 20) as f64;
+
+/// The geometry checks of [`World::new`] (callers may run them first, before other work).
+pub fn check_geometry(g: &kernels::map::GridGeometry, r_max: f32) -> anyhow::Result<()> {
+    let r = g.resolution;
+    if !(MIN_RESOLUTION..=r_max).contains(&r) {
+        anyhow::bail!(
+            "map resolution {} m per cell: expected {MIN_RESOLUTION} to {r_max} m (r_max, the \
+             truncation distance: with coarser cells every distance is truncated)",
+            show(r)
+        );
+    }
+    let (w, h) = (g.width as f64 * r as f64, g.height as f64 * r as f64);
+    let (x, y) = (g.origin_x as f64, g.origin_y as f64);
+    let far = [x, x + w, y, y + h]
+        .iter()
+        .fold(0f64, |m, v| m.max(v.abs()));
+    if far / r as f64 > MAX_CORNER_CELLS {
+        anyhow::bail!(
+            "map origin ({}, {}) m: a corner lies {} m from (0, 0), more than {MAX_CORNER_CELLS} \
+             cells of {r} m, where f32 positions no longer resolve a cell",
+            show(g.origin_x),
+            show(g.origin_y),
+            show(far as f32)
+        );
+    }
+    Ok(())
 }
 
 /// One configuration of a run.

@@ -25,9 +25,14 @@ pub mod tof_model;
 pub mod trajectory;
 
 /// A number for an error message: as written for ordinary magnitudes, in exponent form beyond
-/// 1e9 (so 1e300 prints as `1e300`, not 301 digits).
-pub(crate) fn show(v: f64) -> String {
-    if v.is_finite() && v.abs() >= 1e9 {
+/// 1e9 and below 1e-6 (so 1e300 prints as `1e300`, not 301 digits).
+/// An f32 prints as its shortest f32 form (0.05, not 0.05000000074505806).
+pub fn show<T>(v: T) -> String
+where
+    T: Copy + Into<f64> + std::fmt::Display + std::fmt::LowerExp,
+{
+    let x: f64 = v.into();
+    if x.is_finite() && x != 0.0 && !(1e-6..1e9).contains(&x.abs()) {
         format!("{v:e}")
     } else {
         format!("{v}")

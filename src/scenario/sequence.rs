@@ -18,8 +18,9 @@
 //! sensor); `f_s*`/`r_s*`: VL53L5CX target status (5 and 9 valid, 255 no target). A sensor that
 //! is absent has all 128 of its fields empty.
 //!
-//! Every number must be finite; `t_s` within +-1e10 s ([`MAX_TIME_S`]); poses must fit in f32;
-//! distances in 0..=32767, statuses in 0..=255. A file needs at least 2 frames. A malformed
+//! Every number must be finite; `t_s` within +-1e10 s ([`MAX_TIME_S`]); pose fields (ground
+//! truth and odometry) within +-1e4 ([`MAX_POSE`], m or rad); distances in 0..=32767, statuses in
+//! 0..=255. A file needs at least 2 frames, and at least one frame with a sensor. A malformed
 //! row is an error naming its line and field (number and header name).
 
 use super::map_io::Map;
@@ -163,6 +164,11 @@ pub fn to_csv(seq: &Sequence) -> String {
 /// Largest |t_s| accepted, s (about 317 years: a flight clock or Unix time in seconds).
 pub const MAX_TIME_S: f64 = 1e10;
 
+/// Largest |value| of a pose field (ground truth or odometry; m, or rad for yaw). At 1e4 an f32
+/// still resolves 1 mm (1 mrad), so the increments taken between frames stay exact to what the
+/// sensors resolve; a nano-drone's flight is far inside it.
+pub const MAX_POSE: f64 = 1e4;
+
 /// The header name of field `i` (0-based) of a row: `t_s`, ..., `odom_yaw`, `f_d0`, ...,
 /// `r_s63`.
 pub fn field_name(i: usize) -> String {
@@ -180,8 +186,9 @@ pub fn field_name(i: usize) -> String {
 
 /// Parse the CSV text of a sequence named `name`. Every malformed row is an error naming its
 /// line and field: numbers must be finite, `t_s` within +-[`MAX_TIME_S`] and increasing,
-/// poses representable in f32, distances in 0..=32767 mm and statuses in 0..=255; a sequence
-/// needs at least 2 frames (the first is the odometry reference of the first update).
+/// pose fields within +-[`MAX_POSE`], distances in 0..=32767 mm and statuses in 0..=255; a
+/// sequence needs at least 2 frames (the first is the odometry reference of the first update)
+/// and ToF data in at least one of them.
 pub fn from_csv(name: &str, text: &str) -> Result<Sequence> {
     let mut lines = text.lines().enumerate();
     match lines.next() {
@@ -220,8 +227,12 @@ pub fn from_csv(name: &str, text: &str) -> Result<Sequence> {
         };
         let single = |i: usize| -> Result<f32> {
             let v = num(i)?;
-            if !(v as f32).is_finite() {
-                bail!("line {ln}: {} = {} does not fit in f32", field(i), show(v));
+            if v.abs() > MAX_POSE {
+                bail!(
+                    "line {ln}: {} = {} is beyond +-{MAX_POSE:e}",
+                    field(i),
+                    show(v)
+                );
             }
             Ok(v as f32)
         };
@@ -304,6 +315,12 @@ pub fn from_csv(name: &str, text: &str) -> Result<Sequence> {
             bail!("only 1 frame: a sequence needs at least 2 (the first is the odometry reference)")
         }
         _ => {}
+    }
+    if frames.iter().all(|f| f.front.is_none() && f.rear.is_none()) {
+        bail!(
+            "no ToF data: the sensor fields of all {} frames are empty (nothing to localize with)",
+            frames.len()
+        );
     }
     Ok(Sequence {
         name: name.to_string(),
