@@ -23,6 +23,15 @@ fn tmp(name: &str) -> PathBuf {
     d
 }
 
+/// A fresh directory with the maze map and its first standard sequence (`--write-scenario`).
+fn scenario(name: &str) -> PathBuf {
+    let dir = tmp(name);
+    let d = dir.display().to_string();
+    let (code, _, err) = mclsim(&["localize", "--write-scenario", &d, "--sequences", "0"]);
+    assert_eq!(code, 0, "{err}");
+    dir
+}
+
 /// `args` fails with exit status 2 and one `error:` line containing every one of `want`, before
 /// printing anything on stdout.
 fn fails(args: &[&str], want: &[&str]) {
@@ -138,10 +147,8 @@ fn short_localize_prints_json_rows() {
 
 #[test]
 fn written_scenario_localizes_like_the_in_memory_one() {
-    let dir = tmp("scen");
+    let dir = scenario("scen");
     let d = dir.display().to_string();
-    let (code, _, err) = mclsim(&["localize", "--write-scenario", &d, "--sequences", "0"]);
-    assert_eq!(code, 0, "{err}");
     let common = [
         "--particles",
         "256",
@@ -195,10 +202,7 @@ fn empty_runs_are_errors_not_zero_percent() {
 
 #[test]
 fn bad_sequence_files_name_file_line_and_field() {
-    let dir = tmp("seqs");
-    let d = dir.display().to_string();
-    let (code, _, err) = mclsim(&["localize", "--write-scenario", &d, "--sequences", "0"]);
-    assert_eq!(code, 0, "{err}");
+    let dir = scenario("seqs");
     let text = std::fs::read_to_string(dir.join("seq0.csv")).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     let (head, rows) = (&lines[..2], &lines[2..302]);
@@ -371,10 +375,7 @@ fn unusable_paths_are_named_before_any_work() {
 
 #[test]
 fn map_geometries_the_filter_cannot_use_are_refused() {
-    let dir = tmp("map-geometry");
-    let d = dir.display().to_string();
-    let (code, _, err) = mclsim(&["localize", "--write-scenario", &d, "--sequences", "0"]);
-    assert_eq!(code, 0, "{err}");
+    let dir = scenario("map-geometry");
     let yaml = std::fs::read_to_string(dir.join("maze.yaml")).unwrap();
     let seqs = dir.join("seqs");
     std::fs::create_dir_all(&seqs).unwrap();
