@@ -2,7 +2,7 @@
 """Differential testing of mclsim's functional ISA model against QEMU (a manual tool, not CI).
 The program generator is tools/diff_qemu_gen.py.
 
-Usage: python3 tools/diff_qemu.py [--count N] [--seed S] [--kinds int,float,compressed,atomic,...]
+Usage: python3 tools/diff_qemu.py [--count N] [--seed S] [--kinds int,float,half,compressed,...]
                                   [--jobs J] [--len L] [--max-shrinks M] [--no-shrink]
                                   [--only-seed SEED --kind KIND] [--replay FILE.s]
 
@@ -13,41 +13,53 @@ Usage: python3 tools/diff_qemu.py [--count N] [--seed S] [--kinds int,float,comp
                    rounding modes), compressed (explicit C forms plus .option rvc), atomic (A:
                    AMOs, LR/SC, with loads and stores), mixed (everything), illegal (float
                    code ending in an instruction with an invalid rounding mode,
-                   static or through frm, which must trap on both: mcause and mepc compared)
-                   loop (mixed, the body repeated 2..4 times by a backward branch); default: all
+                   static or through frm, which must trap on both: mcause and mepc compared),
+                   loop (mixed, the body repeated 2..4 times by a backward branch), half (Zfh:
+                   every .h instruction, flh/fsh, fcvt between h, s and w/wu, fmv.x.h/fmv.h.x,
+                   mixed with F; edge halves, binary32 and integer values at binary16's edges,
+                   registers not properly NaN-boxed as half operands), hillegal (half code ending
+                   in a .h instruction, fcvt.h.s or fcvt.s.h with an invalid rounding mode);
+                   default: all
   --jobs J         parallel programs (default: number of CPUs)
   --len L          random body units per program (default 120)
   --max-shrinks M  shrink at most M mismatching programs (default 40; later ones are saved as
                    generated)
   --replay FILE.s  assemble an already generated or shrunk program and compare once
-Environment: QEMU (default qemu-system-riscv32), MCLSIM (default target/release/mclsim, built by
+Environment: QEMU (default qemu-system-riscv32), QEMU_CPU (default rv32,d=false,Zfh=true: QEMU 7.2
+  spells the property `Zfh`), MCLSIM (default target/release/mclsim, built by
   `cargo build --release --bin mclsim` when missing).
 
 What it does, per program:
- 1. Generates a straight-line block of random RV32I/M/A/F/C instructions, Zicsr accesses to
+ 1. Generates a straight-line block of random RV32I/M/A/F/Zfh/C instructions, Zicsr accesses to
     fcsr/fflags/frm, aligned loads/stores/AMOs into a 1 KiB data buffer (x8 and x2 point into it
     and are never written), and forward branches/jumps (beq.., jal, jalr, c.j, c.jal, c.beqz..).
     Registers start at random values with edge cases (0, -1, INT_MIN, INT_MAX, shift amounts;
-    floats: +-0, +-inf, quiet and signalling NaNs, subnormals, min/max normal, 2^31, ...).
+    floats: +-0, +-inf, quiet and signalling NaNs, subnormals, min/max normal, 2^31, ...; in the
+    half kinds mostly NaN-boxed halves: +-0, +-inf, 0x7e00/0x7d00 and other NaNs, 0x0001/0x03ff,
+    0x0400, 0x7bff, values near overflow/underflow and rounding midpoints, and some registers
+    improperly boxed, i.e. upper 16 bits not all ones, which half operations must read as the
+    canonical NaN while the transfers fsh/fmv.x.h take the low 16 bits as they are).
     Avoided on purpose: cycle/time/instret CSRs, misaligned accesses, traps (but for the
-    `illegal` kind's last instruction), invalid frm values (only controlled values reach frm;
+    `illegal` and `hillegal` kinds' last instruction), invalid frm values (only controlled values reach frm;
     the bits above fcsr's 8 and frm's 3, which must be ignored, are written at random), SC.W
     without its LR.W, stores between LR.W and SC.W (either outcome is allowed).
  2. After most units, the unit's id, its destination register and fflags (read and cleared) are
     appended to a result log (x30 points at its end, x29 is its scratch), so that a wrong value
     or flag is seen even when a later instruction overwrites it.
-    The end stores x1..x31, f0..f31 (fsw: the raw low 32 bits) and fcsr after the buffer and
+    The end stores x1..x31, f0..f31 (fsw: all 32 bits, a half's box included) and fcsr after the buffer and
     prints the buffer and the dump as hex words on a console, then exits. The program text is the
     same object for both: only the link differs (--defsym CONSOLE/EXIT_ADDR/EXIT_VAL): mclsim's
     console register 0x102000F0 and `tohost`, or QEMU virt's ns16550 UART at 0x10000000 and the
     SiFive test device at 0x100000. Both install the same trap handler (saves the registers, prints
     mcause, mepc, mtval, then the same dump, and exits).
- 3. Runs `mclsim run --functional` and `qemu-system-riscv32 -machine virt -cpu rv32,d=false` (no D,
-    so no NaN-boxing differences; only the low 32 bits of f registers are compared anyway) with
-    timeouts, compares the dumps, and on a mismatch shrinks the program (delta debugging over the
-    body's units, then zeroing initial values) while a mismatch on one of the originally differing
-    slots persists (when the log differs: the same first differing unit). Results go to target/qemu-diff/: <kind>-<seed>.s (generated), <kind>-<seed>
-    .min.s (shrunk, with both outputs in its header) and summary-<seed>-<kinds>.json.
+ 3. Runs `mclsim run --functional` and `qemu-system-riscv32 -machine virt -cpu rv32,d=false,Zfh=true`
+    (FLEN = 32: no D, so singles are not boxed; halves are boxed to 32 bits, and all 32 bits of
+    every f register are compared, in the log and the final state) with timeouts, compares the
+    dumps, and on a mismatch shrinks the program (delta debugging over the body's units, then
+    zeroing initial values) while a mismatch on one of the originally differing slots persists
+    (when the log differs: the same first differing unit). Results go to target/qemu-diff/:
+    <kind>-<seed>.s (generated), <kind>-<seed>.min.s (shrunk, with both outputs in its header)
+    and summary-<seed>-<kinds>.json.
 Exit status: 0 when no mismatch, 1 when some, 2 on an error.
 """
 
@@ -76,7 +88,9 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 OUT = ROOT / "target" / "qemu-diff"
 QEMU = os.environ.get("QEMU", "qemu-system-riscv32")
 MCLSIM = pathlib.Path(os.environ.get("MCLSIM", str(ROOT / "target" / "release" / "mclsim")))
-ATTRS = "+m,+a,+f,+c,+zicsr,+zifencei"
+ATTRS = "+m,+a,+f,+c,+zfh,+zicsr,+zifencei"
+# QEMU 7.2 spells the extension property "Zfh" (`zfh` is not found); mclsim always has Zfh
+QEMU_CPU = os.environ.get("QEMU_CPU", "rv32,d=false,Zfh=true")
 
 
 
@@ -209,7 +223,7 @@ def run_both(elfs):
     except subprocess.TimeoutExpired:
         res["mclsim"] = ("noexit", "timeout")
     try:
-        r = subprocess.run([QEMU, "-machine", "virt", "-cpu", "rv32,d=false", "-smp", "1", "-m", "64M",
+        r = subprocess.run([QEMU, "-machine", "virt", "-cpu", QEMU_CPU, "-smp", "1", "-m", "64M",
                             "-nographic", "-bios", "none", "-kernel", str(elfs["qemu"])],
                            capture_output=True, text=True, timeout=20, stdin=subprocess.DEVNULL)
         res["qemu"] = parse_dump(r.stdout + r.stderr)
@@ -443,7 +457,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--count", type=int, default=200)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--kinds", default="int,float,compressed,atomic,mixed,loop,illegal")
+    ap.add_argument("--kinds", default="int,float,compressed,atomic,mixed,loop,illegal,half,hillegal")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--len", type=int, default=120)
     ap.add_argument("--max-shrinks", type=int, default=40)

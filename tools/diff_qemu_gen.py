@@ -1,5 +1,5 @@
-"""Program generation for tools/diff_qemu.py: random RV32IMAFC + Zicsr test programs, the result
-log around each unit, and the platform code (console dump, trap handler) both emulators link.
+"""Program generation for tools/diff_qemu.py: random RV32IMAFC + Zfh + Zicsr test programs, the
+result log around each unit, and the platform code (console dump, trap handler) both emulators link.
 
 Deterministic: a seed, kind and length give the same program text (see `Gen`).
 """
@@ -23,6 +23,25 @@ F_EDGE = [0x00000000, 0x80000000, 0x7F800000, 0xFF800000, 0x7FC00000, 0xFFC00000
           0x807FFFFF, 0x00800000, 0x80800000, 0x7F7FFFFF, 0xFF7FFFFF, 0x3F800000, 0xBF800000,
           0x4F000000, 0xCF000000, 0x4F800000, 0x4EFFFFFF, 0xCF000001, 0x3F000000, 0x3FC00000,
           0x40200000, 0xBFC00000, 0xBF000000, 0x33800000, 0x00400000, 0x5F000000, 0x4B000001]
+# Zfh: half values (+-0, +-inf, quiet and signalling NaNs with and without payload, subnormals
+# 0x0001/0x03ff, min/max normal, 1, 0.5, 1.5, 2, +-65504, 2^15, near 1 with the last bit set, ...)
+H_EDGE = [0x0000, 0x8000, 0x7C00, 0xFC00, 0x7E00, 0xFE00, 0x7D00, 0xFD00, 0x7C01, 0x7FFF, 0x7E01,
+          0x0001, 0x8001, 0x03FF, 0x83FF, 0x0200, 0x0400, 0x8400, 0x0401, 0x7BFF, 0xFBFF, 0x7BFE,
+          0x7800, 0x3C00, 0xBC00, 0x3800, 0x3E00, 0x4000, 0xC000, 0x3C01, 0x3BFF, 0x1400, 0x0800,
+          0x5BFF, 0x6800, 0x7000, 0x77FF, 0x2000]
+# upper 16 bits of an improperly NaN-boxed half (an operand that must read as the canonical NaN)
+H_BADBOX = [0x0000, 0x7FFF, 0xFFFE, 0x7FC0, 0xFFEF, 0x8000, 0x3F80, 0xFF7F]
+# binary32 values at the edges of binary16: 65504, the overflow midpoint 65520 and either side,
+# 2^16, 2^-24 (min subnormal), 2^-25 (the midpoint to 0) and either side, 3*2^-26, 1.5*2^-24,
+# 2^-14, max subnormal and the midpoint to min normal, 1+2^-11 (a midpoint), 1+3*2^-11, NaNs
+S_HALF_EDGE = [0x477FE000, 0x477FF000, 0x477FEFFF, 0x477FF001, 0x47800000, 0xC77FF000, 0xC77FE000,
+               0x33800000, 0x33000000, 0x33000001, 0x32FFFFFF, 0x33400000, 0x33C00000, 0xB3000000,
+               0x38800000, 0x387FC000, 0x387FE000, 0x387FDFFF, 0x3F801000, 0x3F803000, 0x3F800FFF,
+               0x3F801001, 0xBF801000, 0x7F800001, 0x7FA00000, 0xFFC00001, 0x7FC02000, 0x7F802000]
+# integers at the edges of binary16: 65504, 65519/65520 (the overflow midpoint), 2^16, 2049 and
+# 4097 (midpoints), 2051, 0xFFFF
+H_INT_EDGE = [65504, 65505, 65519, 65520, 65521, 65535, 65536, 2049, 2051, 4097, 4099, 2048,
+              (-65520) & 0xFFFFFFFF, (-65504) & 0xFFFFFFFF, (-2049) & 0xFFFFFFFF, 0xFFFFF001]
 # x2 and x8 are the buffer's base registers, x29 and x30 the log's scratch and pointer
 WRITABLE = [1, 3, 4, 5, 6, 7] + list(range(9, 29)) + [31]
 CREGS = list(range(9, 16))  # x8..x15 without x8
@@ -281,6 +300,110 @@ class Gen:
             return [f"csrrc {r.choice(['x0', self.x()])}, {r.choice(['fcsr', 'frm'])}, {self.xs()}"]
         return [f"csrrci {r.choice(['x0', self.x()])}, frm, {r.randrange(32)}"]
 
+    # --- Zfh (the `half` kind)
+    def hval(self):
+        """A binary16 value (16 bits)."""
+        r = self.r
+        c = r.random()
+        if c < 0.45:
+            return r.choice(H_EDGE)
+        if c < 0.72:  # numbers around 1
+            return (r.getrandbits(1) << 15) | (r.randrange(8, 23) << 10) | r.getrandbits(10)
+        if c < 0.8:  # few mantissa bits: exact halves, products and sums on midpoints
+            man = 0
+            for _ in range(r.randrange(4)):
+                man |= 1 << r.randrange(10)
+            return (r.getrandbits(1) << 15) | (r.randrange(8, 23) << 10) | man
+        if c < 0.9:  # near the ends of the exponent range
+            e = r.choice([0, 0, 1, 1, 2, r.randrange(1, 8), 30, 30, 29, r.randrange(24, 31)])
+            man = r.choice([0, 0x3FF, 0x200, 1, r.getrandbits(10)])
+            return (r.getrandbits(1) << 15) | (e << 10) | man
+        return r.getrandbits(16)
+
+    def hsval(self):
+        """A binary32 value whose conversion to binary16 is interesting."""
+        r = self.r
+        c = r.random()
+        if c < 0.4:
+            return r.choice(S_HALF_EDGE)
+        if c < 0.8:  # inside binary16's range, the 13 bits binary16 drops near a midpoint
+            low = r.choice([0x1000, 0x1000, 0x0FFF, 0x1001, 0, 0x1FFF, r.getrandbits(13)])
+            return (r.getrandbits(1) << 31) | (r.randrange(98, 146) << 23) | (r.getrandbits(10) << 13) | low
+        return self.fval()
+
+    def hreg(self):
+        """A register value for the half kind: mostly a properly NaN-boxed half, sometimes an
+        improperly boxed one (reads as the canonical NaN), sometimes a single."""
+        r = self.r
+        c = r.random()
+        if c < 0.78:
+            return 0xFFFF0000 | self.hval()
+        if c < 0.88:
+            return (r.choice(H_BADBOX + [r.getrandbits(16)]) << 16) | self.hval()
+        return self.hsval()
+
+    def g_harith(self):
+        r = self.r
+        f = self.f
+        c = r.random()
+        if c < 0.32:
+            op = r.choice(["fadd.h", "fsub.h", "fmul.h", "fdiv.h"])
+            return [f"{op} {f()}, {f()}, {f()}, {self.rm()}"]
+        if c < 0.4:
+            return [f"fsqrt.h {f()}, {f()}, {self.rm()}"]
+        if c < 0.6:
+            op = r.choice(["fmadd.h", "fmsub.h", "fnmsub.h", "fnmadd.h"])
+            return [f"{op} {f()}, {f()}, {f()}, {f()}, {self.rm()}"]
+        if c < 0.8:
+            op = r.choice(["fmin.h", "fmax.h", "fsgnj.h", "fsgnjn.h", "fsgnjx.h"])
+            a = f()
+            return [f"{op} {f()}, {a}, {a if r.random() < 0.15 else f()}"]  # rs1 == rs2: fmv/fneg/fabs
+        op = r.choice(["feq.h", "flt.h", "fle.h"])
+        return [f"{op} {self.x()}, {f()}, {f()}"]
+
+    def g_hconv(self):
+        r = self.r
+        c = r.random()
+        if c < 0.2:
+            return [f"fcvt.h.s {self.f()}, {self.f()}, {self.rm()}"]
+        if c < 0.32:
+            rm = r.choice(["", "", f", {self.rm()}"])  # exact: the rounding mode does not matter
+            return [f"fcvt.s.h {self.f()}, {self.f()}{rm}"]
+        if c < 0.55:
+            op = r.choice(["fcvt.w.h", "fcvt.wu.h"])
+            return [f"{op} {self.x()}, {self.f()}, {self.rm()}"]
+        if c < 0.72:
+            op = r.choice(["fcvt.h.w", "fcvt.h.wu"])
+            if r.random() < 0.5:
+                t = self.t()
+                return [f"li {t}, {r.choice(H_INT_EDGE + INT_EDGE)}", f"{op} {self.f()}, {t}, {self.rm()}"]
+            return [f"{op} {self.f()}, {self.xs()}, {self.rm()}"]
+        if c < 0.82:
+            return [f"fclass.h {self.x()}, {self.f()}"]
+        if c < 0.91:
+            return [f"fmv.x.h {self.x()}, {self.f()}"]
+        return [f"fmv.h.x {self.f()}, {self.xs()}"]
+
+    def g_hmem(self):
+        pre, base, off = self.mem_addr(2)
+        if self.r.random() < 0.5:
+            return pre + [f"flh {self.f()}, {off}({base})"]
+        return pre + [f"fsh {self.f()}, {off}({base})"]
+
+    def g_hli(self):
+        """A fresh half in an f register: boxed (fmv.w.x of 0xffffxxxx, or fmv.h.x of a value
+        with any upper bits) or improperly boxed (fmv.w.x), or a binary32 edge of binary16."""
+        r = self.r
+        t = self.t()
+        c = r.random()
+        if c < 0.4:
+            return [f"li {t}, {(r.getrandbits(16) << 16) | self.hval()}", f"fmv.h.x {self.f()}, {t}"]
+        if c < 0.75:
+            return [f"li {t}, {0xFFFF0000 | self.hval()}", f"fmv.w.x {self.f()}, {t}"]
+        if c < 0.9:
+            return [f"li {t}, {(r.choice(H_BADBOX) << 16) | self.hval()}", f"fmv.w.x {self.f()}, {t}"]
+        return [f"li {t}, {self.hsval()}", f"fmv.w.x {self.f()}, {t}"]
+
     # --- C (explicit compressed forms)
     def cx(self):
         return f"x{self.r.choice(CREGS)}"
@@ -357,7 +480,11 @@ class Gen:
         an illegal-instruction trap (spec 11.2); a CSR write of such an frm is itself legal."""
         r = self.r
         rd, a, b = r.randrange(32), r.randrange(32), r.randrange(32)
-        funct7 = r.choice([0x00, 0x04, 0x08, 0x0C, 0x2C, 0x60, 0x68])  # add sub mul div sqrt cvt.w cvt.s.w
+        if self.kind == "hillegal":  # the .h forms, fcvt.h.s, fcvt.s.h (exact, but has rm) and fmadd.h
+            funct7 = r.choice([0x02, 0x06, 0x0A, 0x0E, 0x2E, 0x62, 0x6A, 0x22, 0x20, "r4"])
+            b = {0x2E: 0, 0x22: 0, 0x20: 2}.get(funct7, r.randrange(2) if funct7 in (0x62, 0x6A) else b)
+        else:
+            funct7 = r.choice([0x00, 0x04, 0x08, 0x0C, 0x2C, 0x60, 0x68])  # add sub mul div sqrt cvt.w cvt.s.w
         if funct7 in (0x2C,):
             b = 0
         if funct7 in (0x60, 0x68):
@@ -371,6 +498,10 @@ class Gen:
             v = r.choice([5, 6, 7])
             lines += r.choice([[f"csrwi frm, {v}"], [f"li {t}, {v << 5}", f"csrw fcsr, {t}"]])
             lines += [f"csrr {self.t()}, frm"]
+        if funct7 == "r4":  # fmadd.h .. fnmadd.h: rs3, fmt 2
+            op = r.choice([0x43, 0x47, 0x4B, 0x4F])
+            word = (r.randrange(32) << 27) | (2 << 25) | (b << 20) | (a << 15) | (rm << 12) | (rd << 7) | op
+            return lines + [f".word {word:#010x}"]
         word = (funct7 << 25) | (b << 20) | (a << 15) | (rm << 12) | (rd << 7) | 0x53
         return lines + [f".word {word:#010x}"]
 
@@ -385,6 +516,9 @@ class Gen:
                    "g_li": 1},
         "loop": None,  # mixed, the body run 2..4 times (backward branch; decoded code reused)
         "illegal": {"g_alu": 1, "g_farith": 4, "g_fconv": 2, "g_csr": 1},
+        "hillegal": {"g_alu": 1, "g_harith": 4, "g_hconv": 2, "g_hli": 1, "g_farith": 1, "g_csr": 1},
+        "half": {"g_alu": 1, "g_li": 1, "g_harith": 10, "g_hconv": 6, "g_hmem": 2, "g_hli": 3,
+                 "g_farith": 3, "g_fconv": 2, "g_fli": 1, "g_fmem": 1, "g_csr": 2, "g_branch": 1},
         "mixed": {"g_alu": 3, "g_alui": 3, "g_upper": 1, "g_li": 1, "g_mul": 3, "g_load": 2,
                   "g_store": 2, "g_branch": 2, "g_amo": 2, "g_lrsc": 1, "g_farith": 5,
                   "g_fconv": 3, "g_fmem": 1, "g_fli": 1, "g_csr": 2, "g_c": 4},
@@ -397,11 +531,14 @@ class Gen:
              if rvc or k != "g_c"}
         names = list(w)
         weights = [w[n] for n in names]
-        init_x = {i: self.ival() for i in WRITABLE}
-        init_f = {i: self.fval() for i in range(32)}
+        half = self.kind == "half"
+        init_x = {i: (r.choice(H_INT_EDGE) if half and r.random() < 0.2 else self.ival()) for i in WRITABLE}
+        init_f = {i: (self.hreg() if half else self.fval()) for i in range(32)}
         frm = r.choice(RM_VALID)
         data = [r.getrandbits(32) if r.random() < 0.6 else r.choice(INT_EDGE + F_EDGE)
                 for _ in range(BUF // 4)]
+        if half:  # two halves per word, mostly
+            data = [(self.hval() << 16) | self.hval() if r.random() < 0.7 else v for v in data]
         body = []  # units: {"lines": [...], "label": None | name placed after}
         pending = []  # (units to go, label)
         for _ in range(self.length):
@@ -422,16 +559,17 @@ class Gen:
                 pending.remove(p)
         for p in pending:
             body.append({"label": p[1]})
-        if self.kind == "illegal":
+        if self.kind in ("illegal", "hillegal"):
             body.append({"lines": self.g_illegal()})
         loops = r.randrange(2, 5) if self.kind == "loop" else 1
         return {"rvc": rvc, "loops": loops, "init_x": init_x, "init_f": init_f, "frm": frm, "data": data,
                 "body": body}
 
 
-NO_DEST = ("sb", "sh", "sw", "fsw", "c.sw", "c.swsp", "c.fsw", "c.fswsp", "beq", "bne", "blt",
+NO_DEST = ("sb", "sh", "sw", "fsw", "fsh", "c.sw", "c.swsp", "c.fsw", "c.fswsp", "beq", "bne", "blt",
            "bge", "bltu", "bgeu", "c.beqz", "c.bnez", "c.j", "c.jal", "c.jr", "c.jalr", "jal", "jalr")
-NO_FLAGS = ("flw", "fsw", "fmv.x.w", "fmv.w.x", "fsgnj.s", "fsgnjn.s", "fsgnjx.s", "fclass.s")
+NO_FLAGS = ("flw", "fsw", "fmv.x.w", "fmv.w.x", "fsgnj.s", "fsgnjn.s", "fsgnjx.s", "fclass.s",
+            "flh", "fmv.x.h", "fmv.h.x", "fsgnj.h", "fsgnjn.h", "fsgnjx.h", "fclass.h")
 
 
 def log_lines(line, uid):
