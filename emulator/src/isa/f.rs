@@ -73,6 +73,7 @@ fn put_x(h: &mut Hart, rd: u8, r: Fp) -> Next {
 }
 
 /// `flw` (also `c.flw`, `c.flwsp`).
+#[inline(never)] // one copy: `isa::inline` finds it by its address
 pub fn flw(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
     match load(bus, h.x(i.rs1).wrapping_add(i.imm as u32), 4, false) {
         Ok(v) => {
@@ -84,6 +85,7 @@ pub fn flw(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
 }
 
 /// `fsw` (also `c.fsw`, `c.fswsp`).
+#[inline(never)] // one copy: `isa::inline` finds it by its address
 pub fn fsw(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
     store(bus, h.x(i.rs1).wrapping_add(i.imm as u32), 4, h.f32(i.rs2))
 }

@@ -8,7 +8,9 @@ use crate::memory::Bus;
 
 macro_rules! op {
     ($name:ident, |$a:ident, $b:ident| $e:expr) => {
-        fn $name(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+        // One copy (no per-unit inline copies): `isa::inline` finds `mul` by its address.
+        #[inline(never)]
+        pub fn $name(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
             let ($a, $b) = (h.x(i.rs1), h.x(i.rs2));
             h.set_x(i.rd, $e);
             Next::Seq

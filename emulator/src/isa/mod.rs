@@ -17,6 +17,7 @@ pub mod c;
 pub mod disasm;
 pub mod f;
 pub mod fpu;
+pub mod inline;
 pub mod m;
 pub mod operands;
 pub mod regs;
@@ -225,6 +226,8 @@ pub struct Inst {
     pub regs: regs::Usage,
     /// Timing class of the row.
     pub class: Class,
+    /// How the timed fast loop runs it ([`inline::Op::None`]: through `exec`).
+    pub fast: inline::Op,
 }
 
 fn exec_undecoded(_: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
@@ -249,6 +252,7 @@ impl Inst {
             dst: [0; 2],
         },
         class: Class::System,
+        fast: inline::Op::None,
     };
 
     /// The encoding row this instruction was decoded from.
@@ -343,6 +347,7 @@ pub fn decode(word: u32) -> Option<Inst> {
         raw: word,
         regs: reg.patterns[id].usage(&ops),
         class: e.class,
+        fast: inline::Op::of(e.exec, e.class),
     })
 }
 

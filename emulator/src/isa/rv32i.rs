@@ -33,6 +33,8 @@ pub fn store(bus: &mut Bus, addr: u32, size: u32, val: u32) -> Next {
 
 macro_rules! alu_rr {
     ($name:ident, |$a:ident, $b:ident| $e:expr) => {
+        // One copy (no per-unit inline copies): `isa::inline` finds it by its address.
+        #[inline(never)]
         pub fn $name(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
             let ($a, $b) = (h.x(i.rs1), h.x(i.rs2));
             h.set_x(i.rd, $e);
@@ -42,6 +44,8 @@ macro_rules! alu_rr {
 }
 macro_rules! alu_ri {
     ($name:ident, |$a:ident, $b:ident| $e:expr) => {
+        // One copy (no per-unit inline copies): `isa::inline` finds it by its address.
+        #[inline(never)]
         pub fn $name(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
             let ($a, $b) = (h.x(i.rs1), i.imm as u32);
             h.set_x(i.rd, $e);
@@ -51,6 +55,8 @@ macro_rules! alu_ri {
 }
 macro_rules! branch {
     ($name:ident, |$a:ident, $b:ident| $e:expr) => {
+        // One copy (no per-unit inline copies): `isa::inline` finds it by its address.
+        #[inline(never)]
         pub fn $name(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
             let ($a, $b) = (h.x(i.rs1), h.x(i.rs2));
             if $e {
@@ -63,6 +69,8 @@ macro_rules! branch {
 }
 macro_rules! load_op {
     ($name:ident, $size:expr, $signed:expr) => {
+        // One copy (no per-unit inline copies): `isa::inline` finds it by its address.
+        #[inline(never)]
         pub fn $name(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
             match load(bus, h.x(i.rs1).wrapping_add(i.imm as u32), $size, $signed) {
                 Ok(v) => {
@@ -76,6 +84,8 @@ macro_rules! load_op {
 }
 macro_rules! store_op {
     ($name:ident, $size:expr) => {
+        // One copy (no per-unit inline copies): `isa::inline` finds it by its address.
+        #[inline(never)]
         pub fn $name(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
             store(
                 bus,
@@ -121,6 +131,7 @@ store_op!(sb, 1);
 store_op!(sh, 2);
 store_op!(sw, 4);
 
+#[inline(never)]
 pub fn lui(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
     h.set_x(i.rd, i.imm as u32);
     Next::Seq

@@ -4,9 +4,10 @@
 
 use super::{Machine, Step};
 use crate::decode_cache::{DecodeCache, SLOTS};
-use crate::isa::{Class, Next};
+use crate::isa::{inline::Op, Class, Inst, Next};
+use crate::memory::Bus;
 use crate::scheduler;
-use crate::timing::{ClusterTiming, Executed};
+use crate::timing::{ClusterTiming, Done, Executed};
 
 /// Cycles a core may run past the next core's clock on instructions that touch no shared
 /// resource (its private timing is unaffected; the bound keeps a spinning core from running away).
@@ -35,6 +36,18 @@ impl Cursor {
             (self.0 & 0x7ff) as usize,
         ))
     }
+}
+
+/// Is the jump target `t` a 32-bit instruction at an address that is 2 mod 4? `here`: `t` is on
+/// `page`, at slot `s` (its decoded length answers when it is decoded).
+#[inline(always)]
+fn misaligned_target(page: &[Inst; SLOTS], here: bool, s: usize, t: u32, bus: &Bus) -> bool {
+    t & 2 != 0
+        && if here && page[s].len != 0 {
+            page[s].len == 4
+        } else {
+            bus.fetch(t).is_ok_and(|w| w & 3 == 3)
+        }
 }
 
 impl Machine {
@@ -129,6 +142,112 @@ impl Machine {
                                     break 'page Exit::Yield;
                                 }
                             };
+                            let op = inst.fast;
+                            if op.is_memory() {
+                                // A load or store in line (see `isa::inline`); a fault goes to
+                                // the general step, which takes the trap.
+                                let addr = h.x(inst.rs1).wrapping_add(inst.imm as u32);
+                                let size = op.size();
+                                bus.now = now;
+                                if op.is_load() {
+                                    let Ok(v) = bus.load(addr, size) else {
+                                        break 'page Exit::Slow;
+                                    };
+                                    if op.float_data() {
+                                        h.set_f32(inst.rd, v);
+                                    } else {
+                                        h.set_x(inst.rd, op.loaded(v));
+                                    }
+                                } else {
+                                    let v = if op.float_data() {
+                                        h.f32(inst.rs2)
+                                    } else {
+                                        h.x(inst.rs2)
+                                    };
+                                    if bus.store(addr, size, v).is_err() {
+                                        break 'page Exit::Slow;
+                                    }
+                                }
+                                h.instret += 1;
+                                h.pc = pc.wrapping_add(inst.len as u32);
+                                s += inst.len as usize / 2;
+                                let done = Done::Memory { addr, size };
+                                core.complete_inline(
+                                    units,
+                                    &mut now,
+                                    inst,
+                                    issue,
+                                    done,
+                                    &mut h.counters,
+                                );
+                                if bus.attention() {
+                                    break 'page Exit::Attend(inst.regs.dst[0]);
+                                }
+                                if s >= SLOTS {
+                                    continue 'page;
+                                }
+                                continue;
+                            }
+                            if op != Op::None {
+                                // In line: no call, no bus, no trap (see `isa::inline`).
+                                let a = h.x(inst.rs1);
+                                let b = if op.uses_rs2() {
+                                    h.x(inst.rs2)
+                                } else {
+                                    inst.imm as u32
+                                };
+                                h.instret += 1;
+                                if !op.is_branch() || !op.taken(a, b) {
+                                    if !op.is_branch() {
+                                        h.set_x(inst.rd, op.value(a, b));
+                                    }
+                                    h.pc = pc.wrapping_add(inst.len as u32);
+                                    s += inst.len as usize / 2;
+                                    let done = if op.is_branch() {
+                                        Done::Branch {
+                                            taken: false,
+                                            misaligned: false,
+                                        }
+                                    } else if op == Op::Mul {
+                                        Done::Mul
+                                    } else {
+                                        Done::Alu
+                                    };
+                                    core.complete_inline(
+                                        units,
+                                        &mut now,
+                                        inst,
+                                        issue,
+                                        done,
+                                        &mut h.counters,
+                                    );
+                                    if s >= SLOTS {
+                                        continue 'page;
+                                    }
+                                    continue;
+                                }
+                                let t = pc.wrapping_add(inst.imm as u32);
+                                h.pc = t;
+                                s = ((t >> 1) as usize) & (SLOTS - 1);
+                                let here = DecodeCache::same_page(pc, p, t).is_some();
+                                let misaligned = misaligned_target(page, here, s, t, bus);
+                                let done = Done::Branch {
+                                    taken: true,
+                                    misaligned,
+                                };
+                                core.complete_inline(
+                                    units,
+                                    &mut now,
+                                    inst,
+                                    issue,
+                                    done,
+                                    &mut h.counters,
+                                );
+                                if !here {
+                                    continue 'page;
+                                }
+                                continue;
+                            }
                             if inst.class == Class::System {
                                 // Fetched (through the same gate), executed by the general step.
                                 break 'page Exit::Slow;
@@ -186,12 +305,7 @@ impl Machine {
                                 pc,
                                 retired: true,
                                 taken: true,
-                                misaligned_target: t & 2 != 0
-                                    && if here && page[s].len != 0 {
-                                        page[s].len == 4
-                                    } else {
-                                        bus.fetch(t).is_ok_and(|w| w & 3 == 3)
-                                    },
+                                misaligned_target: misaligned_target(page, here, s, t, bus),
                                 access: None,
                                 divisor,
                             };

@@ -92,6 +92,20 @@ pub struct Executed {
     pub divisor: u32,
 }
 
+/// What an instruction the fast loop ran in line did ([`CoreTiming::complete_inline`]).
+#[derive(Clone, Copy, Debug)]
+pub enum Done {
+    /// An ALU operation (timing class ALU, not a jump).
+    Alu,
+    /// `mul`.
+    Mul,
+    /// A conditional branch; `misaligned`: the taken target is a 32-bit instruction at an
+    /// address that is 2 mod 4.
+    Branch { taken: bool, misaligned: bool },
+    /// A load or store (timing class Load or Store) of `size` bytes at `addr`.
+    Memory { addr: u32, size: u32 },
+}
+
 /// When an instruction issued, for timing traces.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Issued {
@@ -373,20 +387,7 @@ impl CoreTiming {
     ) -> Issued {
         let start = *clock;
         let wait = issue - start;
-        // The wait is counted by what produced the first source that was that late.
-        let late = if wait == 0 {
-            Producer::Alu
-        } else {
-            let [s0, s1, s2] = inst.regs.src.map(|s| self.ready[s as usize]);
-            let r = inst.regs.src[[s0, s1, s2].iter().position(|&r| r == issue).unwrap_or(0)];
-            self.producer[r as usize]
-        };
-        match late {
-            Producer::Load => k.load_stall += wait,
-            Producer::MulDiv => k.muldiv_stall += wait,
-            Producer::Fpu => k.fpu_stall += wait,
-            Producer::Alu => {}
-        }
+        let late = self.count_wait(inst, issue, wait, k);
         let jump = |pen: u64, k: &mut Counters| {
             let pen = pen
                 + if ex.misaligned_target {
@@ -442,36 +443,7 @@ impl CoreTiming {
             }
             Class::Load | Class::Store | Class::Amo | Class::EventLoad => {
                 let (addr, size) = access();
-                if inst.class == Class::Store {
-                    k.stores += 1;
-                } else {
-                    k.loads += 1;
-                }
-                // Word accesses: one, a second when a misaligned access crosses a word, and the
-                // write of an atomic read-modify-write.
-                let mut words = [addr & !3; 3];
-                let mut n = 1;
-                if (addr & 3) + size > 4 {
-                    words[n] = (addr + size - 1) & !3;
-                    n += 1;
-                }
-                if inst.class == Class::Amo {
-                    n += 1;
-                }
-                let mut at = issue;
-                let mut ready = issue;
-                for &w in &words[..n] {
-                    let (g, lat) = units.access(w, at, k);
-                    let resume = g + 1.max(lat.saturating_sub(1));
-                    if target(w) == Target::L2 {
-                        k.l2_wait += resume - at - 1;
-                    }
-                    if target(w) == Target::Periph {
-                        k.periph_stall += resume - at - 1;
-                    }
-                    ready = g + lat + pl::LOAD_USE;
-                    at = resume;
-                }
+                let (at, ready) = memory(units, inst.class, issue, addr, size, k);
                 (at, ready, Producer::Load, issue + 1)
             }
             Class::Fpu => {
@@ -492,10 +464,7 @@ impl CoreTiming {
             }
         };
         let [d0, d1] = inst.regs.dst;
-        if d0 != 0 {
-            self.ready[d0 as usize] = result;
-            self.producer[d0 as usize] = producer;
-        }
+        self.write(d0, result, producer);
         if d1 != 0 {
             // The address write-back of a post-increment access comes from the ALU.
             self.ready[d1 as usize] = second.max(issue + 1);
@@ -517,6 +486,85 @@ impl CoreTiming {
             cause,
             next,
         }
+    }
+
+    /// Count the operand wait of `inst` issued at `issue` after waiting `wait` cycles, by what
+    /// produced the first source that was that late; returns that producer.
+    #[inline(always)]
+    fn count_wait(&self, inst: &Inst, issue: u64, wait: u64, k: &mut Counters) -> Producer {
+        let late = if wait == 0 {
+            Producer::Alu
+        } else {
+            let [s0, s1, s2] = inst.regs.src.map(|s| self.ready[s as usize]);
+            let r = inst.regs.src[[s0, s1, s2].iter().position(|&r| r == issue).unwrap_or(0)];
+            self.producer[r as usize]
+        };
+        match late {
+            Producer::Load => k.load_stall += wait,
+            Producer::MulDiv => k.muldiv_stall += wait,
+            Producer::Fpu => k.fpu_stall += wait,
+            Producer::Alu => {}
+        }
+        late
+    }
+
+    /// Scoreboard register `d` (0: none) holds a value ready at `result` from `producer`.
+    #[inline(always)]
+    fn write(&mut self, d: u8, result: u64, producer: Producer) {
+        if d != 0 {
+            self.ready[d as usize] = result;
+            self.producer[d as usize] = producer;
+        }
+    }
+
+    /// [`CoreTiming::complete`] for an instruction the fast loop ran in line
+    /// ([`crate::isa::inline::Op`]), with what it did: the same rules, without the class
+    /// dispatch (these instructions write at most one register).
+    #[inline(always)]
+    pub fn complete_inline(
+        &mut self,
+        units: &mut Units,
+        clock: &mut u64,
+        inst: &Inst,
+        issue: u64,
+        done: Done,
+        k: &mut Counters,
+    ) {
+        let wait = issue - *clock;
+        self.count_wait(inst, issue, wait, k);
+        let d0 = inst.regs.dst[0];
+        let next = match done {
+            Done::Alu => {
+                self.write(d0, issue + pl::ALU, Producer::Alu);
+                issue + pl::ALU
+            }
+            Done::Mul => {
+                self.write(d0, issue + 1 + pl::MUL_LATENCY, Producer::MulDiv);
+                issue + 1
+            }
+            Done::Branch { taken: false, .. } => {
+                k.branches += 1;
+                issue + pl::BRANCH_NOT_TAKEN
+            }
+            Done::Branch {
+                taken: true,
+                misaligned,
+            } => {
+                k.branches += 1;
+                k.taken_branches += 1;
+                let pen = pl::BRANCH_TAKEN + if misaligned { pl::MISALIGNED_TARGET } else { 0 };
+                k.jump_stall += pen - 1;
+                issue + pen
+            }
+            Done::Memory { addr, size } => {
+                let (at, ready) = memory(units, inst.class, issue, addr, size, k);
+                self.write(d0, ready, Producer::Load);
+                at
+            }
+        };
+        self.prev_dst = inst.regs.dst;
+        self.fetched = u32::MAX;
+        *clock = next;
     }
 
     /// Instruction fetch of code in L2 from `*now`, through the instruction cache, of the lines
@@ -581,6 +629,50 @@ fn shared_class(class: Class) -> bool {
     )
 }
 
+/// The accesses of a load, store or atomic (timing class `class`) of `size` bytes at `addr`,
+/// issued at `issue`: one per word, a second when a misaligned access crosses a word, and the
+/// write of an atomic read-modify-write. Returns (earliest issue of the next instruction, cycle
+/// the loaded data is ready).
+#[inline(always)]
+fn memory(
+    units: &mut Units,
+    class: Class,
+    issue: u64,
+    addr: u32,
+    size: u32,
+    k: &mut Counters,
+) -> (u64, u64) {
+    if class == Class::Store {
+        k.stores += 1;
+    } else {
+        k.loads += 1;
+    }
+    let mut words = [addr & !3; 3];
+    let mut n = 1;
+    if (addr & 3) + size > 4 {
+        words[n] = (addr + size - 1) & !3;
+        n += 1;
+    }
+    if class == Class::Amo {
+        n += 1;
+    }
+    let mut at = issue;
+    let mut ready = issue;
+    for &w in &words[..n] {
+        let (g, lat) = units.access(w, at, k);
+        let resume = g + 1.max(lat.saturating_sub(1));
+        if target(w) == Target::L2 {
+            k.l2_wait += resume - at - 1;
+        }
+        if target(w) == Target::Periph {
+            k.periph_stall += resume - at - 1;
+        }
+        ready = g + lat + pl::LOAD_USE;
+        at = resume;
+    }
+    (at, ready)
+}
+
 /// CSRs whose access costs 4 cycles: `mstatus`, the counters and the performance counters
 /// (gap9-timing.md, RTL manual); all others cost 1.
 fn csr_is_slow(n: u32) -> bool {
@@ -599,6 +691,108 @@ impl Banks {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// For every kind of instruction the fast loop runs in line, [`CoreTiming::complete_inline`]
+    /// leaves the core (clock, scoreboard, counters) and the shared units exactly as
+    /// [`CoreTiming::complete`] does, from random scoreboard states.
+    #[test]
+    fn in_line_completion_agrees_with_the_general_one() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        // add a0,a1,a2; addi a0,a0,1; mul a3,a0,a1; beq a0,a1,8; lw a4,4(a0); sw a4,8(a1);
+        // flw fa0,0(a0); lh a5,2(a0)
+        let words = [
+            0x00c5_8533u32,
+            0x0015_0513,
+            0x02b5_06b3,
+            0x00b5_0463,
+            0x0045_2703,
+            0x00e5_a423,
+            0x0005_2507,
+            0x0025_1783,
+        ];
+        let addrs = [
+            0x1000_0000u32,
+            0x1000_0006,
+            0x1c00_0010,
+            0x8000_0000,
+            0x1020_0000,
+        ];
+        for _ in 0..3000 {
+            let inst = crate::isa::decode(words[next() as usize % words.len()]).unwrap();
+            let mut core = CoreTiming::new();
+            for r in 0..64 {
+                core.ready[r] = next() % 8;
+                core.producer[r] = [
+                    Producer::Alu,
+                    Producer::Load,
+                    Producer::MulDiv,
+                    Producer::Fpu,
+                ][next() as usize % 4];
+            }
+            let mut units = Units::new();
+            for _ in 0..next() % 6 {
+                let a = addrs[next() as usize % addrs.len()];
+                units.access(a, next() % 6, &mut Counters::default());
+            }
+            let start = next() % 6;
+            let (taken, misaligned) = (next() % 2 == 0, next() % 4 == 0);
+            let (addr, size) = (addrs[next() as usize % addrs.len()], 1 << (next() % 3));
+            let done = match inst.class {
+                Class::Alu => Done::Alu,
+                Class::Mul => Done::Mul,
+                Class::Branch => Done::Branch { taken, misaligned },
+                _ => Done::Memory { addr, size },
+            };
+            let ex = Executed {
+                pc: 0x8000_0000,
+                retired: true,
+                taken: matches!(done, Done::Branch { taken: true, .. }),
+                misaligned_target: matches!(
+                    done,
+                    Done::Branch {
+                        taken: true,
+                        misaligned: true
+                    }
+                ),
+                access: matches!(done, Done::Memory { .. }).then_some((addr, size)),
+                divisor: 0,
+            };
+            let (mut c1, mut u1, mut k1, mut t1) =
+                (core.clone(), units.clone(), Counters::default(), start);
+            let (mut c2, mut u2, mut k2, mut t2) =
+                (core.clone(), units.clone(), Counters::default(), start);
+            let issue = match c1.issue(&mut u1, &mut t1, ex.pc, &inst, u64::MAX, &mut k1) {
+                Ok(i) | Err(i) => i,
+            };
+            assert_eq!(
+                c2.issue(&mut u2, &mut t2, ex.pc, &inst, u64::MAX, &mut k2),
+                Ok(issue)
+            );
+            c1.complete(
+                &mut u1,
+                &mut t1,
+                0,
+                &inst,
+                &ex,
+                issue,
+                || (addr, size),
+                &mut k1,
+            );
+            c2.complete_inline(&mut u2, &mut t2, &inst, issue, done, &mut k2);
+            assert_eq!(t1, t2, "{}", inst.disasm());
+            assert_eq!(k1, k2, "{}", inst.disasm());
+            assert_eq!(c1.ready, c2.ready, "{}", inst.disasm());
+            assert_eq!(c1.producer, c2.producer, "{}", inst.disasm());
+            assert_eq!((c1.prev_dst, c1.fetched), (c2.prev_dst, c2.fetched));
+            assert_eq!(format!("{u1:?}"), format!("{u2:?}"), "{}", inst.disasm());
+        }
+    }
 
     /// A beat whose TCDM range ends at 0xffffffff requests its words and returns (the word loop
     /// used to wrap in u32 and never end); run in a thread so that a regression fails, not hangs.

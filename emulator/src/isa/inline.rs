@@ -1,0 +1,350 @@
+//! The instructions the timed fast loop executes in line, without the call through the decoded
+//! instruction's `exec` and the generic accounting: the RV32I integer register-register and
+//! register-immediate operations, `lui`, the conditional branches, `mul`, and the loads and
+//! stores of RV32I and F, the most frequent instructions of compiled code.
+//!
+//! Each [`Op`] stands for one exec function and has exactly its semantics: the decoder gives an
+//! instruction the op of its row's exec function ([`Op::of`]), so the compressed forms that
+//! expand to these instructions share them, and rows with any other exec function get
+//! [`Op::None`] (the general path). A test checks every op against its exec function on random
+//! operands.
+
+use super::operands::sext;
+use super::{f, m, rv32i, Class, ExecFn};
+
+/// An instruction the timed fast loop runs in line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(u8)]
+pub enum Op {
+    /// Not in line: the general path.
+    None,
+    // Register-register (the second operand is `rs2`), timing class ALU.
+    Add,
+    Sub,
+    Sll,
+    Slt,
+    Sltu,
+    Xor,
+    Srl,
+    Sra,
+    Or,
+    And,
+    // Register-immediate (the second operand is the immediate), timing class ALU.
+    Addi,
+    Slti,
+    Sltiu,
+    Xori,
+    Ori,
+    Andi,
+    Slli,
+    Srli,
+    Srai,
+    Lui,
+    // Timing class Mul.
+    Mul,
+    // Conditional branches (`rs1` against `rs2`).
+    Beq,
+    Bne,
+    Blt,
+    Bge,
+    Bltu,
+    Bgeu,
+    // Loads and stores at `rs1 + imm` (timing classes Load and Store).
+    Lb,
+    Lh,
+    Lw,
+    Lbu,
+    Lhu,
+    Flw,
+    Sb,
+    Sh,
+    Sw,
+    Fsw,
+}
+
+/// The exec function each op stands for.
+const TABLE: [(ExecFn, Op); 37] = [
+    (rv32i::add, Op::Add),
+    (rv32i::sub, Op::Sub),
+    (rv32i::sll, Op::Sll),
+    (rv32i::slt, Op::Slt),
+    (rv32i::sltu, Op::Sltu),
+    (rv32i::xor, Op::Xor),
+    (rv32i::srl, Op::Srl),
+    (rv32i::sra, Op::Sra),
+    (rv32i::or, Op::Or),
+    (rv32i::and, Op::And),
+    (rv32i::addi, Op::Addi),
+    (rv32i::slti, Op::Slti),
+    (rv32i::sltiu, Op::Sltiu),
+    (rv32i::xori, Op::Xori),
+    (rv32i::ori, Op::Ori),
+    (rv32i::andi, Op::Andi),
+    (rv32i::slli, Op::Slli),
+    (rv32i::srli, Op::Srli),
+    (rv32i::srai, Op::Srai),
+    (rv32i::lui, Op::Lui),
+    (m::mul, Op::Mul),
+    (rv32i::beq, Op::Beq),
+    (rv32i::bne, Op::Bne),
+    (rv32i::blt, Op::Blt),
+    (rv32i::bge, Op::Bge),
+    (rv32i::bltu, Op::Bltu),
+    (rv32i::bgeu, Op::Bgeu),
+    (rv32i::lb, Op::Lb),
+    (rv32i::lh, Op::Lh),
+    (rv32i::lw, Op::Lw),
+    (rv32i::lbu, Op::Lbu),
+    (rv32i::lhu, Op::Lhu),
+    (f::flw, Op::Flw),
+    (rv32i::sb, Op::Sb),
+    (rv32i::sh, Op::Sh),
+    (rv32i::sw, Op::Sw),
+    (f::fsw, Op::Fsw),
+];
+
+impl Op {
+    /// The op of a row with this exec function and timing class ([`Op::None`] if the function
+    /// is not one of them, or the class is not the op's).
+    pub fn of(exec: ExecFn, class: Class) -> Op {
+        let op = TABLE
+            .iter()
+            .find(|(f, _)| *f as usize == exec as usize)
+            .map_or(Op::None, |&(_, op)| op);
+        let expect = match op {
+            Op::None => return Op::None,
+            Op::Mul => Class::Mul,
+            _ if op.is_store() => Class::Store,
+            _ if op.is_load() => Class::Load,
+            _ if op.is_branch() => Class::Branch,
+            _ => Class::Alu,
+        };
+        if class == expect {
+            op
+        } else {
+            Op::None
+        }
+    }
+
+    /// Does the op read `rs2` (else its second operand is the immediate)?
+    #[inline(always)]
+    pub fn uses_rs2(self) -> bool {
+        self <= Op::And || (Op::Mul..=Op::Bgeu).contains(&self)
+    }
+
+    /// Is it a conditional branch?
+    #[inline(always)]
+    pub fn is_branch(self) -> bool {
+        (Op::Beq..=Op::Bgeu).contains(&self)
+    }
+
+    /// Is it a load or a store?
+    #[inline(always)]
+    pub fn is_memory(self) -> bool {
+        self >= Op::Lb
+    }
+
+    /// Is it a load?
+    #[inline(always)]
+    pub fn is_load(self) -> bool {
+        (Op::Lb..=Op::Flw).contains(&self)
+    }
+
+    /// Is it a store?
+    #[inline(always)]
+    pub fn is_store(self) -> bool {
+        self >= Op::Sb
+    }
+
+    /// Bytes a load or store accesses.
+    #[inline(always)]
+    pub fn size(self) -> u32 {
+        match self {
+            Op::Lb | Op::Lbu | Op::Sb => 1,
+            Op::Lh | Op::Lhu | Op::Sh => 2,
+            _ => 4,
+        }
+    }
+
+    /// The register value of a load op from the zero-extended bytes `v` it read.
+    #[inline(always)]
+    pub fn loaded(self, v: u32) -> u32 {
+        match self {
+            Op::Lb => sext(v, 8) as u32,
+            Op::Lh => sext(v, 16) as u32,
+            _ => v,
+        }
+    }
+
+    /// Does a load write (or a store read) a float register?
+    #[inline(always)]
+    pub fn float_data(self) -> bool {
+        matches!(self, Op::Flw | Op::Fsw)
+    }
+
+    /// The value written to `rd` by a non-branch op on operands `a` (`rs1`) and `b`.
+    #[inline(always)]
+    pub fn value(self, a: u32, b: u32) -> u32 {
+        match self {
+            Op::Add | Op::Addi => a.wrapping_add(b),
+            Op::Sub => a.wrapping_sub(b),
+            Op::Sll | Op::Slli => a << (b & 31),
+            Op::Slt | Op::Slti => ((a as i32) < (b as i32)) as u32,
+            Op::Sltu | Op::Sltiu => (a < b) as u32,
+            Op::Xor | Op::Xori => a ^ b,
+            Op::Srl | Op::Srli => a >> (b & 31),
+            Op::Sra | Op::Srai => ((a as i32) >> (b & 31)) as u32,
+            Op::Or | Op::Ori => a | b,
+            Op::And | Op::Andi => a & b,
+            Op::Lui => b,
+            Op::Mul => a.wrapping_mul(b),
+            _ => 0,
+        }
+    }
+
+    /// Is a branch op taken on operands `a` (`rs1`) and `b` (`rs2`)?
+    #[inline(always)]
+    pub fn taken(self, a: u32, b: u32) -> bool {
+        match self {
+            Op::Beq => a == b,
+            Op::Bne => a != b,
+            Op::Blt => (a as i32) < (b as i32),
+            Op::Bge => (a as i32) >= (b as i32),
+            Op::Bltu => a < b,
+            _ => a >= b,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hart::Hart;
+    use crate::isa::{cause, decode, registry, Exception, Next};
+    use crate::memory::Bus;
+    use cost_models::memory_map as map;
+
+    /// Every row with an op: the op's result (register value, or branch target) equals its exec
+    /// function's on random operands and immediates, for the 32-bit and the compressed rows.
+    #[test]
+    fn ops_agree_with_their_exec_functions() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let mut bus = Bus::gap9(0);
+        let mut checked = [0u32; 38];
+        let rows: Vec<_> = registry()
+            .rows
+            .iter()
+            .filter(|e| Op::of(e.exec, e.class) != Op::None)
+            .collect();
+        for _ in 0..100_000 {
+            // A word of a row with an op, its operand fields random.
+            let e = rows[next() as usize % rows.len()];
+            let w = e.matches | (next() as u32 & !e.mask);
+            let Some(inst) = decode(w) else { continue };
+            let op = Op::of(inst.exec, inst.class);
+            assert_eq!(op, inst.fast);
+            if op == Op::None {
+                continue;
+            }
+            checked[op as usize] += 1;
+            let mut h = Hart::new(0x8000_1000, 0);
+            for r in 1..32 {
+                h.x[r] = match next() % 4 {
+                    0 => (next() % 8) as u32,
+                    1 => 0x8000_0000 | (next() as u32 & 7),
+                    _ => next() as u32,
+                };
+            }
+            h.pc = 0x8000_1000;
+            if op.is_memory() {
+                // Aim most accesses at L1 (some misaligned, some faulting through x0).
+                let addr = map::L1_BASE + (next() as u32 % 0x100);
+                h.x[inst.rs1 as usize] = addr.wrapping_sub(inst.imm as u32);
+                h.x[0] = 0;
+                let (mut bus_e, mut bus_o) = (Bus::gap9(0), Bus::gap9(0));
+                for w in 0..0x48 {
+                    let v = next() as u32;
+                    bus_e.store(map::L1_BASE + 4 * w, 4, v).unwrap();
+                    bus_o.store(map::L1_BASE + 4 * w, 4, v).unwrap();
+                }
+                let mut g = h.clone();
+                let got = (inst.exec)(&mut g, &inst, &mut bus_e);
+                let mut e = h.clone();
+                let addr = h.x(inst.rs1).wrapping_add(inst.imm as u32);
+                let want = if op.is_load() {
+                    match bus_o.load(addr, op.size()) {
+                        Ok(v) if op.float_data() => {
+                            e.set_f32(inst.rd, op.loaded(v));
+                            Next::Seq
+                        }
+                        Ok(v) => {
+                            e.set_x(inst.rd, op.loaded(v));
+                            Next::Seq
+                        }
+                        Err(_) => Next::Trap(Exception {
+                            cause: cause::LOAD_ACCESS,
+                            tval: addr,
+                        }),
+                    }
+                } else {
+                    let v = if op.float_data() {
+                        h.f32(inst.rs2)
+                    } else {
+                        h.x(inst.rs2)
+                    };
+                    match bus_o.store(addr, op.size(), v) {
+                        Ok(()) => Next::Seq,
+                        Err(_) => Next::Trap(Exception {
+                            cause: cause::STORE_ACCESS,
+                            tval: addr,
+                        }),
+                    }
+                };
+                assert_eq!(got, want, "{}", inst.disasm());
+                assert_eq!(
+                    (e.x, e.f, e.mstatus),
+                    (g.x, g.f, g.mstatus),
+                    "{}",
+                    inst.disasm()
+                );
+                for w in 0..0x48 {
+                    let a = map::L1_BASE + 4 * w;
+                    assert_eq!(bus_e.load(a, 4), bus_o.load(a, 4), "{}", inst.disasm());
+                }
+                continue;
+            }
+            let (a, b) = (
+                h.x(inst.rs1),
+                if op.uses_rs2() {
+                    h.x(inst.rs2)
+                } else {
+                    inst.imm as u32
+                },
+            );
+            let mut g = h.clone();
+            let got = (inst.exec)(&mut g, &inst, &mut bus);
+            if op.is_branch() {
+                let want = if op.taken(a, b) {
+                    Next::Jump(h.pc.wrapping_add(inst.imm as u32))
+                } else {
+                    Next::Seq
+                };
+                assert_eq!(got, want, "{}", inst.disasm());
+            } else {
+                assert_eq!(got, Next::Seq);
+                let mut e = h.clone();
+                e.set_x(inst.rd, op.value(a, b));
+                assert_eq!(e.x, g.x, "{}", inst.disasm());
+            }
+        }
+        for (i, n) in checked.iter().enumerate().skip(1) {
+            assert!(*n > 0, "op {i} never decoded");
+        }
+    }
+}
