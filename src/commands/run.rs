@@ -1,15 +1,18 @@
 //! `mclsim run`: load an ELF, run it on the emulated cluster, report how it ended with per-core
-//! counters and the per-marker (region) profile.
+//! counters and the per-marker (region) profile, and with `--signature` dump the memory between
+//! the ELF symbols `begin_signature` and `end_signature` in the format of Spike's `+signature=`
+//! (what RISCOF compares against the riscv-arch-test reference signatures).
 //!
 //! Exit status, like Spike's: 0 when the program passes (`tohost` = 1 or end-of-computation 0);
 //! the failing test number N for `FAIL test N` (capped at 255); the end-of-computation value for a
 //! non-zero exit code (capped at 255); 1 for an unhandled trap, a DMA error (a transfer outside
 //! memory), a dispatch FIFO overflow, the cycle limit or a deadlock; 2 for bad input (unreadable
-//! or malformed ELF, bad arguments).
+//! or malformed ELF, bad arguments, a signature region that cannot be dumped or written).
 
-use anyhow::{Context, Result};
+use anyhow::{anyhow, bail, Context, Result};
 use emulator::counters::{Counters, NAMES};
 use emulator::devices::dma::{DmaError, Side};
+use emulator::memory::Bus;
 use emulator::{Config, Exit, Machine, Outcome, Program, Tracer};
 use serde_json::json;
 use std::io::Write;
@@ -42,6 +45,61 @@ pub struct Args {
     /// Print the result as JSON.
     #[arg(long)]
     json: bool,
+    /// After the run (whatever its end), write the memory from the ELF symbol `begin_signature` to
+    /// `end_signature` to FILE as lowercase hex, one line per `--signature-granularity` bytes, most
+    /// significant byte first (Spike's `+signature=`, Sail's `--test-signature`).
+    #[arg(long, value_name = "FILE")]
+    signature: Option<PathBuf>,
+    /// Bytes per signature line: 4 (one word), 8 or 16; a short last line is padded with zeros.
+    #[arg(long, value_name = "N", default_value_t = 4, requires = "signature",
+          value_parser = signature_granularity)]
+    signature_granularity: u32,
+}
+
+/// Parse `--signature-granularity`: 4, 8 or 16 bytes per line.
+fn signature_granularity(s: &str) -> Result<u32, String> {
+    match s.parse() {
+        Ok(n @ (4 | 8 | 16)) => Ok(n),
+        _ => Err("the signature granularity is 4, 8 or 16 bytes per line".into()),
+    }
+}
+
+/// The signature region `[begin_signature, end_signature)` of `program`, checked before the run:
+/// both symbols defined, word-aligned, in order, and inside one RAM region of `bus`.
+fn signature_range(program: &Program, bus: &Bus) -> Result<(u32, u32)> {
+    let symbol = |name: &str| {
+        program.symbol(name).with_context(|| {
+            format!("--signature: the program has no `{name}` symbol (the model header's RVMODEL_DATA_BEGIN/END define it)")
+        })
+    };
+    let (begin, end) = (symbol("begin_signature")?, symbol("end_signature")?);
+    if end < begin {
+        bail!(
+            "--signature: end_signature (0x{end:08x}) lies before begin_signature (0x{begin:08x})"
+        );
+    }
+    if begin % 4 != 0 || end % 4 != 0 {
+        bail!(
+            "--signature: begin_signature (0x{begin:08x}) and end_signature (0x{end:08x}) must be word-aligned"
+        );
+    }
+    if !bus.is_ram(begin, end - begin) {
+        bail!("--signature: 0x{begin:08x}..0x{end:08x} is not inside one RAM region");
+    }
+    Ok((begin, end))
+}
+
+/// Format signature bytes as Spike does: `granularity` bytes per line, the highest address first,
+/// two lowercase hex digits a byte, the last line padded with zero bytes.
+fn format_signature(bytes: &[u8], granularity: usize) -> String {
+    let mut out = String::with_capacity(bytes.len() / granularity * (2 * granularity + 1) + 1);
+    for line in bytes.chunks(granularity) {
+        for k in (0..granularity).rev() {
+            out.push_str(&format!("{:02x}", line.get(k).copied().unwrap_or(0)));
+        }
+        out.push('\n');
+    }
+    out
 }
 
 /// Parse `--test-ram`: a byte count that fits between 0x80000000 and the end of the address space.
@@ -74,6 +132,16 @@ pub fn main(a: Args) -> Result<i32> {
         timing: !a.functional,
     };
     let mut machine = Machine::new(&program, &config).with_context(|| name.clone())?;
+    // Check the signature region and create its file before the run, so bad input costs no run.
+    let signature = match &a.signature {
+        Some(path) => {
+            let range = signature_range(&program, &machine.bus)?;
+            let file = std::fs::File::create(path)
+                .with_context(|| format!("cannot write the signature file {}", path.display()))?;
+            Some((path, file, range))
+        }
+        None => None,
+    };
     let start = std::time::Instant::now();
     let outcome = if a.trace || a.trace_timing {
         let stderr = std::io::stderr();
@@ -86,6 +154,14 @@ pub fn main(a: Args) -> Result<i32> {
         machine.run(None)
     };
     let host_seconds = start.elapsed().as_secs_f64();
+    if let Some((path, mut file, (begin, end))) = signature {
+        let bytes = machine
+            .bus
+            .read_bytes(begin, end - begin)
+            .map_err(|f| anyhow!("--signature: cannot read 0x{:08x}", f.addr))?;
+        file.write_all(format_signature(&bytes, a.signature_granularity as usize).as_bytes())
+            .with_context(|| format!("cannot write the signature file {}", path.display()))?;
+    }
     if a.json {
         let mut v = to_json(&name, &outcome);
         v["host_seconds"] = json!(host_seconds);
