@@ -1,6 +1,12 @@
 //! Control and status registers that a bare-metal machine-mode program uses (privileged spec v1.12,
 //! chapter 3; unprivileged spec chapters 10 and 13 for the counters and `fcsr`). A CSR number that is
 //! not listed here raises an illegal-instruction exception, as does a write to a read-only CSR.
+//!
+//! Writes are made by the CSR instructions, whose own retirement is counted after the write: a
+//! value written to `minstret`/`minstreth` is stored one less, so that the instruction after the
+//! write reads the value written: the write takes effect after the writing instruction has
+//! otherwise completed, so that instruction does not count itself (privileged spec v1.12, the
+//! machine counters; riscv-tests' `instret_overflow` checks it).
 
 use crate::hart::{mstatus, Hart};
 
@@ -157,8 +163,8 @@ pub fn write(h: &mut Hart, n: u32, v: u32) -> bool {
         }
         MCYCLE => h.cycle = (h.cycle & !0xffff_ffff) | v as u64,
         MCYCLEH => h.cycle = (h.cycle & 0xffff_ffff) | (v as u64) << 32,
-        MINSTRET => h.instret = (h.instret & !0xffff_ffff) | v as u64,
-        MINSTRETH => h.instret = (h.instret & 0xffff_ffff) | (v as u64) << 32,
+        MINSTRET => h.instret = ((h.instret & !0xffff_ffff) | v as u64).wrapping_sub(1),
+        MINSTRETH => h.instret = ((h.instret & 0xffff_ffff) | (v as u64) << 32).wrapping_sub(1),
         MSTATUS => h.mstatus = (v & MSTATUS_WRITABLE) | mstatus::MPP,
         MISA | MSTATUSH => {} // WARL: fixed
         MIE => h.mie = v & 0xffff_0888,
@@ -196,6 +202,28 @@ mod tests {
         assert!(!write(&mut h, MHARTID, 1));
         assert_eq!(read(&h, MHARTID), Some(0x25));
         assert!(!write(&mut h, CYCLE, 1));
+    }
+
+    /// The instruction after a `minstret` write reads the value written: the writing
+    /// instruction's own retirement (counted after the write) lands on it.
+    #[test]
+    fn minstret_write_is_what_the_next_instruction_reads() {
+        let mut h = Hart::new(0, 0);
+        h.instret = 100;
+        assert!(write(&mut h, MINSTRET, 7));
+        h.instret += 1; // the csrw retires
+        assert_eq!(read(&h, MINSTRET), Some(7));
+        assert!(write(&mut h, MINSTRET, u32::MAX));
+        h.instret += 1;
+        assert!(write(&mut h, MINSTRETH, u32::MAX));
+        h.instret += 1;
+        assert_eq!(h.instret, u64::MAX);
+        assert!(write(&mut h, MINSTRET, 0));
+        h.instret += 1;
+        assert_eq!(
+            (read(&h, MINSTRET), read(&h, MINSTRETH)),
+            (Some(0), Some(u32::MAX))
+        );
     }
 
     #[test]

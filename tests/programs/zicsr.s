@@ -38,6 +38,20 @@ RVTEST_CODE_BEGIN
     csrr a2, minstret
     sub a0, a2, a1
     CHECK 10, a0, 3
+    # A write to minstret sets what the next instruction reads: the writing instruction does not
+    # count itself. Writing all ones to both halves, one more instruction wraps the 64-bit
+    # counter to 0.
+    csrwi minstret, 5
+    csrr a0, minstret
+    CHECK 25, a0, 5
+    li a1, -1
+    csrw minstret, a1
+    csrw minstreth, a1
+    nop
+    csrr a0, minstret
+    csrr a2, minstreth
+    CHECK 26, a0, 0
+    CHECK 27, a2, 0
     rdcycle a1
     rdcycle a2
     li gp, 11
