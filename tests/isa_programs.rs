@@ -202,6 +202,13 @@ fn f() {
 
 /// Every Zfh instruction, rounding mode, exception flag and special value, NaN boxing of half
 /// operands, expected bits worked out from IEEE 754 binary16 and the F, D and Zfh chapters.
+/// With mstatus.FS = Off the float instructions and CSRs are illegal and change nothing.
+#[test]
+fn fp_state_off() {
+    check_without_c("fp_state");
+    check("fp_state");
+}
+
 #[test]
 fn zfh() {
     check_without_c("zfh");

@@ -1,6 +1,7 @@
 //! Control and status registers that a bare-metal machine-mode program uses (privileged spec v1.12,
 //! chapter 3; unprivileged spec chapters 10 and 13 for the counters and `fcsr`). A CSR number that is
-//! not listed here raises an illegal-instruction exception, as does a write to a read-only CSR.
+//! not listed here raises an illegal-instruction exception, as does a write to a read-only CSR, and
+//! so does any access to `fflags`, `frm` or `fcsr` while `mstatus.FS` is Off.
 //!
 //! Writes are made by the CSR instructions, whose own retirement is counted after the write: a
 //! value written to `minstret`/`minstreth` is stored one less, so that the instruction after the
@@ -107,6 +108,9 @@ pub fn read_only(n: u32) -> bool {
 
 /// Read a CSR; `None` if it does not exist.
 pub fn read(h: &Hart, n: u32) -> Option<u32> {
+    if matches!(n, FFLAGS | FRM | FCSR) && !h.fp_enabled() {
+        return None;
+    }
     Some(match n {
         FFLAGS => h.fflags as u32,
         FRM => h.frm as u32,
@@ -144,7 +148,7 @@ pub fn read(h: &Hart, n: u32) -> Option<u32> {
 
 /// Write a CSR; `false` if it does not exist or is read-only (an illegal instruction).
 pub fn write(h: &mut Hart, n: u32, v: u32) -> bool {
-    if read_only(n) {
+    if read_only(n) || (matches!(n, FFLAGS | FRM | FCSR) && !h.fp_enabled()) {
         return false;
     }
     match n {
@@ -202,6 +206,18 @@ mod tests {
         assert!(!write(&mut h, MHARTID, 1));
         assert_eq!(read(&h, MHARTID), Some(0x25));
         assert!(!write(&mut h, CYCLE, 1));
+    }
+
+    #[test]
+    fn float_csrs_need_fs() {
+        let mut h = Hart::new(0, 0);
+        assert!(write(&mut h, MSTATUS, 0));
+        for n in [FFLAGS, FRM, FCSR] {
+            assert_eq!(read(&h, n), None);
+            assert!(!write(&mut h, n, 1));
+        }
+        assert!(write(&mut h, MSTATUS, mstatus::FS_INITIAL));
+        assert_eq!(read(&h, FCSR), Some(0));
     }
 
     /// The instruction after a `minstret` write reads the value written: the writing

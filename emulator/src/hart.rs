@@ -63,8 +63,9 @@ pub struct Hart {
 impl Hart {
     /// A hart out of reset at `pc` with the given `mhartid`.
     ///
-    /// `mstatus.FS` resets to Initial so that float instructions work without start-up code
-    /// (CV32E40P-class cores with an FPU do not gate the FPU on FS); `mtvec` resets to 0, which the
+    /// `mstatus.FS` resets to Initial so that float instructions work without start-up code (the
+    /// CV32E40P resets it to Off and start-up code enables it; a program that sets it to Off gets
+    /// the illegal-instruction exceptions of [`Hart::fp_enabled`]); `mtvec` resets to 0, which the
     /// emulator treats as "no trap handler installed".
     pub fn new(pc: u32, hartid: u32) -> Hart {
         Hart {
@@ -134,6 +135,14 @@ impl Hart {
     #[inline(always)]
     pub fn set_f16(&mut self, r: u8, v: u16) {
         self.set_f32(r, 0xffff_0000 | v as u32);
+    }
+
+    /// Is the float state accessible? With `mstatus.FS` = Off every instruction that reads or
+    /// writes it (the float registers or `fflags`/`frm`/`fcsr`) raises an illegal-instruction
+    /// exception (privileged spec v1.12, section 3.1.6.6; the CV32E40P decoder does the same).
+    #[inline(always)]
+    pub fn fp_enabled(&self) -> bool {
+        self.mstatus & mstatus::FS != 0
     }
 
     /// Accrue floating-point exception flags.

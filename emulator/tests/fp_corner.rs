@@ -710,10 +710,19 @@ fn nan_boxing_and_transfers() {
 fn flags_accrue_and_mark_state_dirty() {
     let mut c = Cpu::new();
     c.h.fflags = 0;
-    c.h.mstatus &= !(3 << 13);
     c.h.f[11] = ONE;
     c.h.f[12] = THREE;
     let div = decode(encode("fdiv.s", RNE)).unwrap();
+    // FS = Off: the float state is not accessible, the instruction is illegal and writes nothing.
+    c.h.mstatus &= !(3 << 13);
+    let f10 = c.h.f[10];
+    assert_eq!(
+        (div.exec)(&mut c.h, &div, &mut c.bus),
+        Next::illegal(div.raw)
+    );
+    assert_eq!((c.h.f[10], c.h.mstatus & (3 << 13)), (f10, 0));
+    // FS = Clean: it runs and the state becomes Dirty.
+    c.h.mstatus |= 2 << 13;
     assert_eq!((div.exec)(&mut c.h, &div, &mut c.bus), Next::Seq);
     c.h.f[12] = 0;
     assert_eq!((div.exec)(&mut c.h, &div, &mut c.bus), Next::Seq);

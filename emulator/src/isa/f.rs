@@ -6,7 +6,8 @@
 //! is read from and written to the float register file), so the Zfh table (`zfh.rs`) instantiates
 //! the same functions for binary16. The arithmetic itself is in [`super::fpu`]. Instructions with an
 //! `rm` field raise an illegal-instruction exception for a reserved rounding mode (5, 6, or dynamic
-//! with `frm` ≥ 5), including those whose result the mode cannot affect (section 11.2).
+//! with `frm` ≥ 5), including those whose result the mode cannot affect (section 11.2). With
+//! `mstatus.FS` = Off every F and Zfh instruction is illegal (see [`Hart::fp_enabled`]).
 
 use super::fpu::{self, Cmp, Format, Fp, F16, F32};
 use super::operands as o;
@@ -46,6 +47,17 @@ impl FReg for F16 {
     }
 }
 
+/// Return an illegal-instruction trap when `mstatus.FS` is Off ([`Hart::fp_enabled`]); every
+/// semantics function of F and Zfh starts with it.
+macro_rules! require_fs {
+    ($h:expr, $i:expr) => {
+        if !$h.fp_enabled() {
+            return Next::illegal($i.raw);
+        }
+    };
+}
+pub(crate) use require_fs;
+
 /// The instruction's rounding mode, or return an illegal-instruction trap for a reserved one.
 macro_rules! rounding_mode {
     ($h:expr, $i:expr) => {
@@ -74,6 +86,7 @@ fn put_x(h: &mut Hart, rd: u8, r: Fp) -> Next {
 
 /// `flw` (also `c.flw`, `c.flwsp`).
 pub fn flw(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
+    require_fs!(h, i);
     match load(bus, h.x(i.rs1).wrapping_add(i.imm as u32), 4, false) {
         Ok(v) => {
             h.set_f32(i.rd, v);
@@ -85,11 +98,13 @@ pub fn flw(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
 
 /// `fsw` (also `c.fsw`, `c.fswsp`).
 pub fn fsw(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
+    require_fs!(h, i);
     store(bus, h.x(i.rs1).wrapping_add(i.imm as u32), 4, h.f32(i.rs2))
 }
 
 /// `fadd`: rd = rs1 + rs2.
 pub fn fadd<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let m = rounding_mode!(h, i);
     let r = fpu::add::<F>(F::get(h, i.rs1), F::get(h, i.rs2), m);
     put_f::<F>(h, i.rd, r)
@@ -97,6 +112,7 @@ pub fn fadd<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
 
 /// `fsub`: rd = rs1 − rs2.
 pub fn fsub<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let m = rounding_mode!(h, i);
     let r = fpu::sub::<F>(F::get(h, i.rs1), F::get(h, i.rs2), m);
     put_f::<F>(h, i.rd, r)
@@ -104,6 +120,7 @@ pub fn fsub<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
 
 /// `fmul`: rd = rs1 × rs2.
 pub fn fmul<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let m = rounding_mode!(h, i);
     let r = fpu::mul::<F>(F::get(h, i.rs1), F::get(h, i.rs2), m);
     put_f::<F>(h, i.rd, r)
@@ -111,6 +128,7 @@ pub fn fmul<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
 
 /// `fdiv`: rd = rs1 ÷ rs2.
 pub fn fdiv<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let m = rounding_mode!(h, i);
     let r = fpu::div::<F>(F::get(h, i.rs1), F::get(h, i.rs2), m);
     put_f::<F>(h, i.rd, r)
@@ -118,6 +136,7 @@ pub fn fdiv<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
 
 /// `fsqrt`: rd = √rs1.
 pub fn fsqrt<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let m = rounding_mode!(h, i);
     let r = fpu::sqrt::<F>(F::get(h, i.rs1), m);
     put_f::<F>(h, i.rd, r)
@@ -130,6 +149,7 @@ pub fn fmadd<F: FReg, const NEG_PROD: bool, const NEG_ADD: bool>(
     i: &Inst,
     _: &mut Bus,
 ) -> Next {
+    require_fs!(h, i);
     let m = rounding_mode!(h, i);
     let a = F::get(h, i.rs1) ^ if NEG_PROD { F::SIGN } else { 0 };
     let c = F::get(h, i.rs3) ^ if NEG_ADD { F::SIGN } else { 0 };
@@ -139,6 +159,7 @@ pub fn fmadd<F: FReg, const NEG_PROD: bool, const NEG_ADD: bool>(
 
 /// `fsgnj` (`OP` 0), `fsgnjn` (1), `fsgnjx` (2).
 pub fn fsgnj<F: FReg, const OP: u8>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let r = fpu::sgnj::<F>(F::get(h, i.rs1), F::get(h, i.rs2), OP);
     F::put(h, i.rd, r);
     Next::Seq
@@ -146,12 +167,14 @@ pub fn fsgnj<F: FReg, const OP: u8>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next
 
 /// `fmin` (`MAX` false) and `fmax` (`MAX` true).
 pub fn fminmax<F: FReg, const MAX: bool>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let r = fpu::min_max::<F>(F::get(h, i.rs1), F::get(h, i.rs2), MAX);
     put_f::<F>(h, i.rd, r)
 }
 
 /// `feq` (`OP` 0), `flt` (1), `fle` (2): an integer result.
 pub fn fcmp<F: FReg, const OP: u8>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let op = match OP {
         0 => Cmp::Eq,
         1 => Cmp::Lt,
@@ -163,6 +186,7 @@ pub fn fcmp<F: FReg, const OP: u8>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next 
 
 /// `fclass`.
 pub fn fclass<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let r = fpu::classify::<F>(F::get(h, i.rs1));
     h.set_x(i.rd, r);
     Next::Seq
@@ -170,6 +194,7 @@ pub fn fclass<F: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
 
 /// `fcvt.w.*` (`SIGNED`) and `fcvt.wu.*`: float to integer.
 pub fn fcvt_to_int<F: FReg, const SIGNED: bool>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let m = rounding_mode!(h, i);
     let r = fpu::to_int::<F>(F::get(h, i.rs1), SIGNED, m);
     put_x(h, i.rd, r)
@@ -177,6 +202,7 @@ pub fn fcvt_to_int<F: FReg, const SIGNED: bool>(h: &mut Hart, i: &Inst, _: &mut 
 
 /// `fcvt.*.w` (`SIGNED`) and `fcvt.*.wu`: integer to float.
 pub fn fcvt_from_int<F: FReg, const SIGNED: bool>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let m = rounding_mode!(h, i);
     let r = fpu::from_int::<F>(h.x(i.rs1), SIGNED, m);
     put_f::<F>(h, i.rd, r)
@@ -184,6 +210,7 @@ pub fn fcvt_from_int<F: FReg, const SIGNED: bool>(h: &mut Hart, i: &Inst, _: &mu
 
 /// `fcvt.s.h` and `fcvt.h.s`: between formats.
 pub fn fcvt_format<From: FReg, To: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     let m = rounding_mode!(h, i);
     let r = fpu::convert::<From, To>(From::get(h, i.rs1), m);
     put_f::<To>(h, i.rd, r)
@@ -191,12 +218,14 @@ pub fn fcvt_format<From: FReg, To: FReg>(h: &mut Hart, i: &Inst, _: &mut Bus) ->
 
 /// `fmv.x.w`: the raw bits to an integer register.
 fn fmv_x_w(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     h.set_x(i.rd, h.f32(i.rs1));
     Next::Seq
 }
 
 /// `fmv.w.x`: the raw bits to a float register.
 fn fmv_w_x(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     h.set_f32(i.rd, h.x(i.rs1));
     Next::Seq
 }

@@ -7,8 +7,8 @@
 
 use super::f::{
     fadd, fclass, fcmp, fcvt_format, fcvt_from_int, fcvt_to_int, fdiv, fmadd, fminmax, fmul, fsgnj,
-    fsqrt, fsub, M_F3, M_F3R2, M_LS, M_R4, M_RM, M_RM2, T_CMP, T_FROM_X, T_MV_F, T_MV_X, T_R4,
-    T_RR, T_RRR, T_SGNJ, T_TO_X,
+    fsqrt, fsub, require_fs, M_F3, M_F3R2, M_LS, M_R4, M_RM, M_RM2, T_CMP, T_FROM_X, T_MV_F,
+    T_MV_X, T_R4, T_RR, T_RRR, T_SGNJ, T_TO_X,
 };
 use super::fpu::{F16, F32};
 use super::operands as o;
@@ -19,6 +19,7 @@ use crate::memory::Bus;
 
 /// `flh`: load 16 bits and NaN-box them.
 fn flh(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
+    require_fs!(h, i);
     match load(bus, h.x(i.rs1).wrapping_add(i.imm as u32), 2, false) {
         Ok(v) => {
             h.set_f16(i.rd, v as u16);
@@ -30,6 +31,7 @@ fn flh(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
 
 /// `fsh`: store the low 16 bits of the register, boxed or not.
 fn fsh(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
+    require_fs!(h, i);
     store(
         bus,
         h.x(i.rs1).wrapping_add(i.imm as u32),
@@ -40,12 +42,14 @@ fn fsh(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
 
 /// `fmv.x.h`: the low 16 bits of the register, sign-extended.
 fn fmv_x_h(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     h.set_x(i.rd, h.f32(i.rs1) as u16 as i16 as i32 as u32);
     Next::Seq
 }
 
 /// `fmv.h.x`: the low 16 bits of the integer register, NaN-boxed.
 fn fmv_h_x(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
+    require_fs!(h, i);
     h.set_f16(i.rd, h.x(i.rs1) as u16);
     Next::Seq
 }
