@@ -236,6 +236,7 @@ mod tests {
             x
         };
         let mut bus = Bus::gap9(0);
+        let mut buses = (Bus::gap9(0), Bus::gap9(0));
         let mut checked = [0u32; 38];
         let rows: Vec<_> = registry()
             .rows
@@ -267,14 +268,16 @@ mod tests {
                 let addr = map::L1_BASE + (next() as u32 % 0x100);
                 h.x[inst.rs1 as usize] = addr.wrapping_sub(inst.imm as u32);
                 h.x[0] = 0;
-                let (mut bus_e, mut bus_o) = (Bus::gap9(0), Bus::gap9(0));
+                // Two buses, refilled for each case (nothing else of them changes: the
+                // accesses stay in L1 or fault).
+                let (bus_e, bus_o) = &mut buses;
                 for w in 0..0x48 {
                     let v = next() as u32;
                     bus_e.store(map::L1_BASE + 4 * w, 4, v).unwrap();
                     bus_o.store(map::L1_BASE + 4 * w, 4, v).unwrap();
                 }
                 let mut g = h.clone();
-                let got = (inst.exec)(&mut g, &inst, &mut bus_e);
+                let got = (inst.exec)(&mut g, &inst, bus_e);
                 let mut e = h.clone();
                 let addr = h.x(inst.rs1).wrapping_add(inst.imm as u32);
                 let want = if op.is_load() {
