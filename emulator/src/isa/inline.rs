@@ -7,7 +7,8 @@
 //! instruction the op of its row's exec function ([`Op::of`]), so the compressed forms that
 //! expand to these instructions share them, and rows with any other exec function get
 //! [`Op::None`] (the general path). A test checks every op against its exec function on random
-//! operands.
+//! operands. The exec functions of `flw` and `fsw` first require `mstatus.FS` on; the fast loop
+//! tests it before it runs them in line.
 
 use super::operands::sext;
 use super::{f, m, rv32i, Class, ExecFn};

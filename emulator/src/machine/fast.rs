@@ -146,6 +146,10 @@ impl Machine {
                             if op.is_memory() {
                                 // A load or store in line (see `isa::inline`); a fault goes to
                                 // the general step, which takes the trap.
+                                if op.float_data() && !h.fp_enabled() {
+                                    // `flw`/`fsw` with `mstatus.FS` Off: its exec traps.
+                                    break 'page Exit::Slow;
+                                }
                                 let addr = h.x(inst.rs1).wrapping_add(inst.imm as u32);
                                 let size = op.size();
                                 bus.now = now;
