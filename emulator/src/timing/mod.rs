@@ -178,10 +178,11 @@ impl Units {
         banks.iter().map(|b| b.late()).sum::<u64>() + self.icache.late()
     }
 
-    /// Grant one access to `addr` requested at cycle `t`: (grant cycle, latency).
+    /// Grant one access to `addr`, which lies in `to` (its [`target`]), requested at cycle `t`:
+    /// (grant cycle, latency).
     #[inline(always)]
-    fn access(&mut self, addr: u32, t: u64, k: &mut Counters) -> (u64, u64) {
-        match target(addr) {
+    fn access(&mut self, to: Target, addr: u32, t: u64, k: &mut Counters) -> (u64, u64) {
+        match to {
             Target::Tcdm => {
                 let g = self.tcdm.request(tcdm_bank(addr, map::L1_BANKS), t);
                 k.tcdm_contention += g - t;
@@ -659,13 +660,13 @@ fn memory(
     let mut at = issue;
     let mut ready = issue;
     for &w in &words[..n] {
-        let (g, lat) = units.access(w, at, k);
+        let to = target(w);
+        let (g, lat) = units.access(to, w, at, k);
         let resume = g + 1.max(lat.saturating_sub(1));
-        if target(w) == Target::L2 {
-            k.l2_wait += resume - at - 1;
-        }
-        if target(w) == Target::Periph {
-            k.periph_stall += resume - at - 1;
+        match to {
+            Target::L2 => k.l2_wait += resume - at - 1,
+            Target::Periph => k.periph_stall += resume - at - 1,
+            _ => {}
         }
         ready = g + lat + pl::LOAD_USE;
         at = resume;
@@ -738,7 +739,7 @@ mod tests {
             let mut units = Units::new();
             for _ in 0..next() % 6 {
                 let a = addrs[next() as usize % addrs.len()];
-                units.access(a, next() % 6, &mut Counters::default());
+                units.access(target(a), a, next() % 6, &mut Counters::default());
             }
             let start = next() % 6;
             let (taken, misaligned) = (next() % 2 == 0, next() % 4 == 0);
