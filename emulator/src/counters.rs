@@ -3,8 +3,9 @@
 //! The timing model updates one [`Counters`] per core; the same numbers are what the firmware reads
 //! through the `mhpmcounter` CSRs (as on PULP/CV32E40P, whose event set this follows: cycles,
 //! instructions, load stalls, jump stalls, instruction-cache misses, ...) and what the emulator
-//! reports per core and per marked region. Mapping of `mhpmcounterN` (and `hpmcounterN`, read-only
-//! user aliases) to events:
+//! reports per core and per marked region. A program that writes the CSRs or inhibits them
+//! (`mcountinhibit`) changes what it reads, not these numbers (see `csr`). Mapping of
+//! `mhpmcounterN` (and `hpmcounterN`, read-only user aliases) to events:
 //!
 //! | N | event |
 //! |---|---|

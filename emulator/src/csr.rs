@@ -3,11 +3,42 @@
 //! not listed here raises an illegal-instruction exception, as does a write to a read-only CSR, and
 //! so does any access to `fflags`, `frm` or `fcsr` while `mstatus.FS` is Off.
 //!
-//! Writes are made by the CSR instructions, whose own retirement is counted after the write: a
-//! value written to `minstret`/`minstreth` is stored one less, so that the instruction after the
-//! write reads the value written: the write takes effect after the writing instruction has
-//! otherwise completed, so that instruction does not count itself (privileged spec v1.12, the
-//! machine counters; riscv-tests' `instret_overflow` checks it).
+//! # Counters
+//!
+//! The emulator's own statistics, [`Hart::cycle`], [`Hart::instret`] and [`Hart::counters`], are
+//! what the reports print (a run's per-core instructions and cycles, the marker regions, the
+//! counters JSON); the timing model sets `cycle` from the core's clock at every instruction. CSR
+//! writes never change them. The counter CSRs are modelled on top of them ([`CounterCsrs`]): for
+//! `mcycle` (`mcountinhibit` bit 0), `minstret` (bit 2) and `mhpmcounter3` to `mhpmcounter17`
+//! (bits 3 to 17, the events of `counters`), an offset, so that the CSR value is the raw count
+//! plus the offset (mod 2^64), and a frozen value, which the CSR reads instead while its
+//! `mcountinhibit` bit is set. The read-only user aliases (`cycle`, `instret`, `hpmcounterN` and
+//! their high halves) read the same values.
+//!
+//! - A write sets the value that the instruction after the write reads. For `minstret` the writing
+//!   instruction does not count itself: its own retirement, counted after the write, is taken into
+//!   the offset (the unprivileged spec's Zicsr chapter: "the write is done instead of the
+//!   increment"; riscv-tests' `instret_overflow` checks it). `mcycle` and the event counters count
+//!   on from the cycle the writing instruction executes: in timing mode `mcycle` then counts the
+//!   core's cycles since the write, whatever the absolute clock is.
+//! - A write to one half (`minstret` or `minstreth`, ...) keeps the other half of the value the
+//!   writing instruction reads.
+//! - A write to `mcountinhibit` takes effect after the writing instruction, as counter writes do:
+//!   setting a counter's bit freezes the counter at the value it has after the writing
+//!   instruction (which still counts itself in `minstret`); clearing the bit resumes counting from
+//!   the frozen value with the next instruction. A write to an inhibited counter sets its frozen
+//!   value.
+//! - `mhpmcounter18` to `mhpmcounter31` count no event: they read 0 and ignore writes (the spec
+//!   lets unimplemented counters be hardwired to zero), as do the event selectors `mhpmevent3` to
+//!   `mhpmevent31`, the events being fixed. Their `mcountinhibit` bits, and bit 1 (no `time`
+//!   counter here), read 0, as on the CV32E40P.
+//!
+//! `mcountinhibit` resets to 0: every counter counts. The CV32E40P user manual (section "Control
+//! and Status Registers", `mcountinhibit`) gives a reset value of 0x0000_000D instead, "to inhibit
+//! counters out of reset" (`mcycle`, `minstret` and the one `mhpmcounter3` of its default
+//! configuration); the emulator keeps 0 because programs here read the counters without clearing
+//! it first: tests/programs/zicsr.s (`minstret` and `cycle` advance), the `mhpmcounter` test of
+//! tests/cluster_timing.rs and riscv-tests' `instret_overflow`.
 
 use crate::hart::{mstatus, Hart};
 
@@ -95,10 +126,82 @@ pub fn name(n: u32) -> Option<&'static str> {
     hpm.iter().find(|(k, _)| *k == n).map(|(_, v)| v.as_str())
 }
 
-/// `mhpmcounter3..31`, their high halves, the `hpmcounter` user aliases and `mhpmevent3..31`.
-/// The counters count fixed events (see `counters`), so writes are ignored and `mhpmevent` reads 0.
-fn is_hpm(n: u32) -> bool {
-    matches!(n, 0xb03..=0xb1f | 0xb83..=0xb9f | 0x323..=0x33f | 0xc03..=0xc1f | 0xc83..=0xc9f)
+/// Counters with a `mcountinhibit` bit that count something: 0 (`mcycle`), 2 (`minstret`) and
+/// 3 to 17 (`mhpmcounter3..17`, the events of [`Counters::events`]); 1 (`time`) does not exist.
+///
+/// [`Counters::events`]: crate::counters::Counters::events
+const COUNTERS: usize = 18;
+
+/// Writable bits of `mcountinhibit`: those of the counters below [`COUNTERS`] but bit 1.
+const MCOUNTINHIBIT_WRITABLE: u32 = ((1 << COUNTERS) - 1) & !2;
+
+/// The architectural state of the counter CSRs, on top of the emulator's raw statistics (see the
+/// module documentation): `mcountinhibit` and, per counter, an offset and a frozen value.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct CounterCsrs {
+    /// `mcountinhibit`.
+    inhibit: u32,
+    /// Per counter, what its CSR adds to the raw count (mod 2^64) while it counts.
+    offset: [u64; COUNTERS],
+    /// Per counter, what its CSR reads while its inhibit bit is set.
+    frozen: [u64; COUNTERS],
+}
+
+/// The emulator's raw count behind counter `i` (below [`COUNTERS`]).
+fn raw(h: &Hart, i: usize) -> u64 {
+    match i {
+        0 => h.cycle,
+        2 => h.instret,
+        _ => h.counters.hpm(i as u32).unwrap_or(0),
+    }
+}
+
+/// The raw count of counter `i` once the CSR instruction executing now has retired: `instret`
+/// counts that instruction after its write; cycles and events go on from the current count.
+fn raw_after(h: &Hart, i: usize) -> u64 {
+    raw(h, i).wrapping_add((i == 2) as u64)
+}
+
+/// Value of counter `i` (`mcountinhibit` bit order) as a CSR instruction executing now reads it.
+fn counter(h: &Hart, i: usize) -> u64 {
+    let c = &h.counter_csrs;
+    if i >= COUNTERS {
+        0
+    } else if c.inhibit >> i & 1 != 0 {
+        c.frozen[i]
+    } else {
+        raw(h, i).wrapping_add(c.offset[i])
+    }
+}
+
+/// Set counter `i` so that the instruction after the executing one reads `v`.
+fn set_counter(h: &mut Hart, i: usize, v: u64) {
+    if i >= COUNTERS {
+        return;
+    }
+    let after = raw_after(h, i);
+    let c = &mut h.counter_csrs;
+    if c.inhibit >> i & 1 != 0 {
+        c.frozen[i] = v;
+    } else {
+        c.offset[i] = v.wrapping_sub(after);
+    }
+}
+
+/// Write `mcountinhibit`: freeze the counters whose bit is set, resume those whose bit is cleared.
+fn set_inhibit(h: &mut Hart, v: u32) {
+    let v = v & MCOUNTINHIBIT_WRITABLE;
+    let changed = h.counter_csrs.inhibit ^ v;
+    for i in (0..COUNTERS).filter(|&i| changed >> i & 1 != 0) {
+        let after = raw_after(h, i);
+        let c = &mut h.counter_csrs;
+        if v >> i & 1 != 0 {
+            c.frozen[i] = after.wrapping_add(c.offset[i]);
+        } else {
+            c.offset[i] = c.frozen[i].wrapping_sub(after);
+        }
+    }
+    h.counter_csrs.inhibit = v;
 }
 
 /// Is the CSR read-only (number bits 11:10 = 0b11, privileged spec section 2.1)?
@@ -115,10 +218,12 @@ pub fn read(h: &Hart, n: u32) -> Option<u32> {
         FFLAGS => h.fflags as u32,
         FRM => h.frm as u32,
         FCSR => ((h.frm as u32) << 5) | h.fflags as u32,
-        CYCLE | MCYCLE => h.cycle as u32,
-        CYCLEH | MCYCLEH => (h.cycle >> 32) as u32,
-        INSTRET | MINSTRET => h.instret as u32,
-        INSTRETH | MINSTRETH => (h.instret >> 32) as u32,
+        CYCLE | MCYCLE | INSTRET | MINSTRET | 0xb03..=0xb1f | 0xc03..=0xc1f => {
+            counter(h, (n & 0x1f) as usize) as u32
+        }
+        CYCLEH | MCYCLEH | INSTRETH | MINSTRETH | 0xb83..=0xb9f | 0xc83..=0xc9f => {
+            (counter(h, (n & 0x1f) as usize) >> 32) as u32
+        }
         MSTATUS => {
             let sd = if h.mstatus & mstatus::FS == mstatus::FS_DIRTY {
                 mstatus::SD
@@ -131,7 +236,7 @@ pub fn read(h: &Hart, n: u32) -> Option<u32> {
         MIE => h.mie,
         MTVEC => h.mtvec,
         MSTATUSH => 0,
-        MCOUNTINHIBIT => h.mcountinhibit,
+        MCOUNTINHIBIT => h.counter_csrs.inhibit,
         MSCRATCH => h.mscratch,
         MEPC => h.mepc,
         MCAUSE => h.mcause,
@@ -139,9 +244,7 @@ pub fn read(h: &Hart, n: u32) -> Option<u32> {
         MIP => h.mip,
         MVENDORID | MARCHID | MIMPID => 0,
         MHARTID => h.hartid,
-        0xb03..=0xb1f | 0xc03..=0xc1f => h.counters.hpm(n & 0x1f).unwrap_or(0) as u32,
-        0xb83..=0xb9f | 0xc83..=0xc9f => (h.counters.hpm(n & 0x1f).unwrap_or(0) >> 32) as u32,
-        n if is_hpm(n) => 0,
+        0x323..=0x33f => 0, // mhpmevent: the events are fixed
         _ => return None,
     })
 }
@@ -165,21 +268,25 @@ pub fn write(h: &mut Hart, n: u32, v: u32) -> bool {
             h.frm = ((v >> 5) & 7) as u8;
             h.mstatus |= mstatus::FS_DIRTY;
         }
-        MCYCLE => h.cycle = (h.cycle & !0xffff_ffff) | v as u64,
-        MCYCLEH => h.cycle = (h.cycle & 0xffff_ffff) | (v as u64) << 32,
-        MINSTRET => h.instret = ((h.instret & !0xffff_ffff) | v as u64).wrapping_sub(1),
-        MINSTRETH => h.instret = ((h.instret & 0xffff_ffff) | (v as u64) << 32).wrapping_sub(1),
+        MCYCLE | MINSTRET | 0xb03..=0xb1f => {
+            let i = (n & 0x1f) as usize;
+            set_counter(h, i, (counter(h, i) & !0xffff_ffff) | v as u64);
+        }
+        MCYCLEH | MINSTRETH | 0xb83..=0xb9f => {
+            let i = (n & 0x1f) as usize;
+            set_counter(h, i, (counter(h, i) & 0xffff_ffff) | (v as u64) << 32);
+        }
         MSTATUS => h.mstatus = (v & MSTATUS_WRITABLE) | mstatus::MPP,
         MISA | MSTATUSH => {} // WARL: fixed
         MIE => h.mie = v & 0xffff_0888,
         MTVEC => h.mtvec = v & !2, // modes 0 (direct) and 1 (vectored)
-        MCOUNTINHIBIT => h.mcountinhibit = v & 0xffff_fffd,
+        MCOUNTINHIBIT => set_inhibit(h, v),
         MSCRATCH => h.mscratch = v,
         MEPC => h.mepc = v & !1,
         MCAUSE => h.mcause = v,
         MTVAL => h.mtval = v,
         MIP => h.mip = v & 0xffff_0888,
-        n if is_hpm(n) => {}
+        0x323..=0x33f => {} // mhpmevent: the events are fixed
         _ => return false,
     }
     true
@@ -233,13 +340,170 @@ mod tests {
         h.instret += 1;
         assert!(write(&mut h, MINSTRETH, u32::MAX));
         h.instret += 1;
-        assert_eq!(h.instret, u64::MAX);
+        assert_eq!(
+            (read(&h, MINSTRET), read(&h, MINSTRETH)),
+            (Some(u32::MAX), Some(u32::MAX))
+        );
         assert!(write(&mut h, MINSTRET, 0));
         h.instret += 1;
         assert_eq!(
             (read(&h, MINSTRET), read(&h, MINSTRETH)),
             (Some(0), Some(u32::MAX))
         );
+        assert_eq!(
+            (read(&h, INSTRET), read(&h, INSTRETH)),
+            (Some(0), Some(u32::MAX))
+        );
+        // The statistic the reports print still counts the instructions that ran.
+        assert_eq!(h.instret, 104);
+    }
+
+    /// The 64-bit value of a counter CSR (low number `lo`, high half `lo + 0x80`).
+    fn read64(h: &Hart, lo: u32) -> u64 {
+        (read(h, lo + 0x80).unwrap() as u64) << 32 | read(h, lo).unwrap() as u64
+    }
+
+    /// Counter writes never touch the emulator's own statistics, which the reports print.
+    #[test]
+    fn counter_writes_leave_the_statistics_alone() {
+        let mut h = Hart::new(0, 0);
+        h.cycle = 1000;
+        h.instret = 500;
+        h.counters.loads = 9;
+        h.counters.load_stall = 4;
+        let raw = h.counters;
+        for n in [
+            MCYCLE, MCYCLEH, MINSTRET, MINSTRETH, 0xb03, 0xb83, 0xb06, 0xb86,
+        ] {
+            assert!(write(&mut h, n, 0x1234_5678), "{n:#x}");
+        }
+        assert!(write(&mut h, MCOUNTINHIBIT, 0xffff_ffff));
+        assert!(write(&mut h, MCOUNTINHIBIT, 0));
+        assert_eq!((h.cycle, h.instret, h.counters), (1000, 500, raw));
+    }
+
+    /// `mcycle` counts on from the value written (the timing model moves the raw clock); a
+    /// half written keeps the other half, and the low half carries into the high one.
+    #[test]
+    fn mcycle_write_then_read() {
+        let mut h = Hart::new(0, 0);
+        h.cycle = 1_000_000;
+        assert!(write(&mut h, MCYCLE, 5));
+        assert_eq!(read(&h, MCYCLE), Some(5));
+        h.cycle += 7;
+        assert_eq!((read(&h, MCYCLE), read(&h, CYCLE)), (Some(12), Some(12)));
+        assert_eq!(read(&h, MCYCLEH), Some(0));
+        // 2^32 + 16 raw cycles: mcycle, 999,995 behind, has not carried yet.
+        h.cycle = 0x1_0000_0010;
+        let v = 0x1_0000_0010 - 1_000_000 + 5;
+        assert_eq!(read64(&h, MCYCLE), v);
+        assert!(write(&mut h, MCYCLEH, 7));
+        assert_eq!(read64(&h, MCYCLE), (7 << 32) | v);
+        assert!(write(&mut h, MCYCLE, u32::MAX));
+        assert_eq!(read64(&h, MCYCLE), 0x7_ffff_ffff);
+        h.cycle += 1;
+        assert_eq!(read64(&h, MCYCLE), 0x8_0000_0000);
+        assert_eq!(read64(&h, CYCLE), 0x8_0000_0000);
+        assert_eq!(h.cycle, 0x1_0000_0011);
+    }
+
+    /// With `mcountinhibit.IR` set `minstret` stays where it was after the writing instruction;
+    /// a write while inhibited sets the frozen value; clearing the bit resumes from it with the
+    /// instruction after.
+    #[test]
+    fn minstret_inhibit_freezes_and_resumes() {
+        let mut h = Hart::new(0, 0);
+        assert_eq!(read(&h, MCOUNTINHIBIT), Some(0));
+        h.instret = 10;
+        assert!(write(&mut h, MCOUNTINHIBIT, 4));
+        h.instret += 1; // the csrw counts: the inhibit takes effect after it
+        assert_eq!(read(&h, MINSTRET), Some(11));
+        h.instret += 5;
+        assert_eq!(
+            (read(&h, MINSTRET), read(&h, INSTRET)),
+            (Some(11), Some(11))
+        );
+        assert!(write(&mut h, MINSTRET, 100));
+        h.instret += 1;
+        assert_eq!(read(&h, MINSTRET), Some(100));
+        assert!(write(&mut h, MINSTRETH, 2));
+        h.instret += 1;
+        assert_eq!(read64(&h, MINSTRET), (2 << 32) | 100);
+        assert!(write(&mut h, MCOUNTINHIBIT, 0));
+        h.instret += 1; // the clearing csrw does not count
+        assert_eq!(read64(&h, MINSTRET), (2 << 32) | 100);
+        h.instret += 3;
+        assert_eq!(read64(&h, MINSTRET), (2 << 32) | 103);
+        assert_eq!(read(&h, MCOUNTINHIBIT), Some(0));
+        assert_eq!(h.instret, 22);
+    }
+
+    /// `mcountinhibit.CY` freezes `mcycle` at its value; clearing it resumes from there.
+    #[test]
+    fn mcycle_inhibit_freezes_and_resumes() {
+        let mut h = Hart::new(0, 0);
+        h.cycle = 50;
+        assert!(write(&mut h, MCOUNTINHIBIT, 1));
+        h.cycle += 20;
+        assert_eq!((read(&h, MCYCLE), read(&h, CYCLE)), (Some(50), Some(50)));
+        // minstret is not inhibited by CY.
+        h.instret += 3;
+        assert_eq!(read(&h, MINSTRET), Some(3));
+        assert!(write(&mut h, MCOUNTINHIBIT, 0));
+        h.cycle += 4;
+        assert_eq!(read(&h, MCYCLE), Some(54));
+        assert_eq!(h.cycle, 74);
+    }
+
+    /// The implemented `mhpmcounter`s are writable (halves as for `minstret`), their user
+    /// aliases read the same, and their `mcountinhibit` bits freeze them one by one.
+    #[test]
+    fn hpm_write_and_inhibit() {
+        let mut h = Hart::new(0, 0);
+        h.counters.loads = 3; // mhpmcounter6
+        h.counters.load_stall = 1; // mhpmcounter3
+        assert!(write(&mut h, 0xb06, 10));
+        assert_eq!(read(&h, 0xb06), Some(10));
+        h.counters.loads += 2;
+        assert_eq!((read(&h, 0xb06), read(&h, 0xc06)), (Some(12), Some(12)));
+        assert!(write(&mut h, 0xb86, 1));
+        assert_eq!(
+            (read64(&h, 0xb06), read64(&h, 0xc06)),
+            (1 << 32 | 12, 1 << 32 | 12)
+        );
+        assert!(write(&mut h, MCOUNTINHIBIT, 1 << 6));
+        h.counters.loads += 5;
+        h.counters.load_stall += 5;
+        assert_eq!(read64(&h, 0xb06), 1 << 32 | 12);
+        assert_eq!(read(&h, 0xb03), Some(6));
+        assert!(write(&mut h, 0xb06, 40));
+        assert_eq!(read64(&h, 0xb06), 1 << 32 | 40);
+        assert!(write(&mut h, MCOUNTINHIBIT, 0));
+        h.counters.loads += 1;
+        assert_eq!(read64(&h, 0xb06), 1 << 32 | 41);
+        assert_eq!(h.counters.loads, 11);
+        // A user alias stays read-only.
+        assert!(!write(&mut h, 0xc06, 0));
+    }
+
+    /// Counters with no event read 0 whatever is written, as do the event selectors; the
+    /// `mcountinhibit` bits of counters that do not exist read 0.
+    #[test]
+    fn unimplemented_counters_read_zero() {
+        let mut h = Hart::new(0, 0);
+        h.counters.periph_stall = 5; // mhpmcounter17, the last one
+        assert_eq!(read(&h, 0xb11), Some(5));
+        for n in [0xb12, 0xb92, 0xb1f, 0xb9f, 0x323, 0x33f] {
+            assert!(write(&mut h, n, 0xdead), "{n:#x}");
+            assert_eq!(read(&h, n), Some(0), "{n:#x}");
+        }
+        assert_eq!(read(&h, 0xc1f), Some(0));
+        assert!(write(&mut h, MCOUNTINHIBIT, u32::MAX));
+        assert_eq!(read(&h, MCOUNTINHIBIT), Some(0x3_fffd));
+        assert_eq!(read(&h, 0xb12), Some(0));
+        // There is no `time` counter.
+        assert_eq!(read(&h, 0xb01), None);
+        assert_eq!(read(&h, 0xc01), None);
     }
 
     #[test]

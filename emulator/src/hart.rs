@@ -7,6 +7,7 @@
 //! not properly boxed reads as the canonical half NaN (unprivileged spec, section 13.2).
 
 use crate::counters::Counters;
+use crate::csr::CounterCsrs;
 use crate::isa::Exception;
 
 /// `mstatus` bit positions (privileged spec, section 3.1.6).
@@ -51,13 +52,18 @@ pub struct Hart {
     pub mepc: u32,
     pub mcause: u32,
     pub mtval: u32,
-    pub mcountinhibit: u32,
-    /// Cycle counter (`mcycle`/`mcycleh`).
+    /// Cycles the core has run: the emulator's statistic, which the reports print. CSR writes
+    /// never change it; `mcycle` reads it through [`CounterCsrs`].
     pub cycle: u64,
-    /// Retired-instruction counter (`minstret`/`minstreth`).
+    /// Instructions the core has retired: the emulator's statistic, which the reports print. CSR
+    /// writes never change it; `minstret` reads it through [`CounterCsrs`].
     pub instret: u64,
-    /// Performance counters, kept by the timing model (`mhpmcounter3..`).
+    /// Performance counters, kept by the timing model: the emulator's statistics, which the
+    /// reports print; the `mhpmcounter` CSRs read them through [`CounterCsrs`].
     pub counters: Counters,
+    /// `mcountinhibit` and the architectural counter values the programs read and write, on top
+    /// of `cycle`, `instret` and `counters` (see `csr`).
+    pub counter_csrs: CounterCsrs,
 }
 
 impl Hart {
@@ -83,10 +89,10 @@ impl Hart {
             mepc: 0,
             mcause: 0,
             mtval: 0,
-            mcountinhibit: 0,
             cycle: 0,
             instret: 0,
             counters: Counters::default(),
+            counter_csrs: CounterCsrs::default(),
         }
     }
 
