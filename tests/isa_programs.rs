@@ -214,3 +214,50 @@ fn zfh() {
     check_without_c("zfh");
     check("zfh");
 }
+
+/// Counter CSR writes and `mcountinhibit` (tests/programs/counters.s), in timing and functional
+/// mode: the program sees what it wrote, yet the run still reports the instructions that really
+/// ran (as many as the trace of the same run has lines, although the program sets minstreth to
+/// 0x12345678 and inhibits minstret for a while) and its real cycles (one per instruction in
+/// functional mode; in timing mode the core's clock, which the mcycle write does not move).
+#[test]
+fn counter_csrs() {
+    let elf = assemble_file("counters");
+    let elf = elf.to_str().unwrap();
+    for functional in [false, true] {
+        let run = |extra: &[&str]| {
+            let mut args = vec!["run", elf];
+            if functional {
+                args.push("--functional");
+            }
+            args.extend(extra);
+            mclsim(&args)
+        };
+        let out = run(&["--json"]);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(
+            v["status"],
+            "pass",
+            "functional {functional}: {}",
+            text(&out)
+        );
+        let traced = run(&["--trace"]);
+        assert!(traced.status.success(), "{}", text(&traced));
+        let lines = String::from_utf8_lossy(&traced.stderr)
+            .lines()
+            .filter(|l| l.starts_with("core 0: 0x"))
+            .count() as u64;
+        let instructions = v["instructions"].as_u64().unwrap();
+        let cycles = v["cycles"].as_u64().unwrap();
+        assert_eq!(instructions, lines, "functional {functional}");
+        assert_eq!(v["cores"][0]["instructions"].as_u64(), Some(instructions));
+        assert_eq!(v["cores"][0]["cycles"].as_u64(), Some(cycles));
+        if functional {
+            assert_eq!(cycles, instructions);
+        } else {
+            // The delay loops alone take more than 2,000 cycles.
+            assert!(cycles > instructions && cycles > 2000, "{cycles}");
+            assert_eq!(v["cores"][0]["loads"].as_u64(), Some(2));
+        }
+    }
+}
