@@ -62,8 +62,10 @@ pub struct Hart {
     /// reports print; the `mhpmcounter` CSRs read them through [`CounterCsrs`].
     pub counters: Counters,
     /// `mcountinhibit` and the architectural counter values the programs read and write, on top
-    /// of `cycle`, `instret` and `counters` (see `csr`).
-    pub counter_csrs: CounterCsrs,
+    /// of `cycle`, `instret` and `counters` (see `csr`). Boxed: only the CSR instructions use it,
+    /// and its 300 bytes in line made the hart bigger and the fast loops slower (the timing
+    /// model's by about 10 % on a load/store/multiply loop, with the same machine code).
+    pub counter_csrs: Box<CounterCsrs>,
 }
 
 impl Hart {
@@ -92,7 +94,7 @@ impl Hart {
             cycle: 0,
             instret: 0,
             counters: Counters::default(),
-            counter_csrs: CounterCsrs::default(),
+            counter_csrs: Box::default(),
         }
     }
 
