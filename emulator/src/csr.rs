@@ -33,12 +33,14 @@
 //!   `mhpmevent31`, the events being fixed. Their `mcountinhibit` bits, and bit 1 (no `time`
 //!   counter here), read 0, as on the CV32E40P.
 //!
-//! `mcountinhibit` resets to 0: every counter counts. The CV32E40P user manual (section "Control
-//! and Status Registers", `mcountinhibit`) gives a reset value of 0x0000_000D instead, "to inhibit
-//! counters out of reset" (`mcycle`, `minstret` and the one `mhpmcounter3` of its default
-//! configuration); the emulator keeps 0 because programs here read the counters without clearing
+//! `mcountinhibit` resets to 0: every counter counts. The CV32E40P user manual (openhwgroup's
+//! cv32e40p, docs/source/control_status_registers.rst, `mcountinhibit`) gives a reset value of
+//! 0x0000_000D instead, "to inhibit counters out of reset" (`mcycle`, `minstret` and the one
+//! `mhpmcounter3` of its default configuration; its RTL resets the bit of every implemented
+//! counter to 1). The emulator keeps 0 because programs here read the counters without clearing
 //! it first: tests/programs/zicsr.s (`minstret` and `cycle` advance), the `mhpmcounter` test of
-//! tests/cluster_timing.rs and riscv-tests' `instret_overflow`.
+//! tests/cluster_timing.rs and riscv-tests' `instret_overflow` (`minstret` counts a `nop`). The
+//! bundled firmware accesses no counter CSR.
 
 use crate::hart::{mstatus, Hart};
 
