@@ -138,15 +138,12 @@ const COUNTERS: usize = 18;
 const MCOUNTINHIBIT_WRITABLE: u32 = ((1 << COUNTERS) - 1) & !2;
 
 /// The architectural state of the counter CSRs, on top of the emulator's raw statistics (see the
-/// module documentation): `mcountinhibit` and, per counter, an offset and a frozen value.
+/// module documentation); `mcountinhibit` itself is [`Hart::mcountinhibit`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct CounterCsrs {
-    /// `mcountinhibit`.
-    inhibit: u32,
-    /// Per counter, what its CSR adds to the raw count (mod 2^64) while it counts.
-    offset: [u64; COUNTERS],
-    /// Per counter, what its CSR reads while its inhibit bit is set.
-    frozen: [u64; COUNTERS],
+    /// Per counter: while it counts, what its CSR adds to the raw count (mod 2^64); while its
+    /// `mcountinhibit` bit is set, the value its CSR reads (its frozen value).
+    state: [u64; COUNTERS],
 }
 
 /// The emulator's raw count behind counter `i` (below [`COUNTERS`]).
@@ -164,15 +161,19 @@ fn raw_after(h: &Hart, i: usize) -> u64 {
     raw(h, i).wrapping_add((i == 2) as u64)
 }
 
+/// Is counter `i` inhibited (frozen)?
+fn inhibited(h: &Hart, i: usize) -> bool {
+    h.mcountinhibit >> i & 1 != 0
+}
+
 /// Value of counter `i` (`mcountinhibit` bit order) as a CSR instruction executing now reads it.
 fn counter(h: &Hart, i: usize) -> u64 {
-    let c = &h.counter_csrs;
     if i >= COUNTERS {
         0
-    } else if c.inhibit >> i & 1 != 0 {
-        c.frozen[i]
+    } else if inhibited(h, i) {
+        h.counter_csrs.state[i]
     } else {
-        raw(h, i).wrapping_add(c.offset[i])
+        raw(h, i).wrapping_add(h.counter_csrs.state[i])
     }
 }
 
@@ -181,29 +182,29 @@ fn set_counter(h: &mut Hart, i: usize, v: u64) {
     if i >= COUNTERS {
         return;
     }
-    let after = raw_after(h, i);
-    let c = &mut h.counter_csrs;
-    if c.inhibit >> i & 1 != 0 {
-        c.frozen[i] = v;
+    h.counter_csrs.state[i] = if inhibited(h, i) {
+        v
     } else {
-        c.offset[i] = v.wrapping_sub(after);
-    }
+        v.wrapping_sub(raw_after(h, i))
+    };
 }
 
 /// Write `mcountinhibit`: freeze the counters whose bit is set, resume those whose bit is cleared.
 fn set_inhibit(h: &mut Hart, v: u32) {
     let v = v & MCOUNTINHIBIT_WRITABLE;
-    let changed = h.counter_csrs.inhibit ^ v;
+    let changed = h.mcountinhibit ^ v;
     for i in (0..COUNTERS).filter(|&i| changed >> i & 1 != 0) {
         let after = raw_after(h, i);
-        let c = &mut h.counter_csrs;
-        if v >> i & 1 != 0 {
-            c.frozen[i] = after.wrapping_add(c.offset[i]);
+        let st = &mut h.counter_csrs.state[i];
+        *st = if v >> i & 1 != 0 {
+            // Frozen at the value it has after the writing instruction.
+            after.wrapping_add(*st)
         } else {
-            c.offset[i] = c.frozen[i].wrapping_sub(after);
-        }
+            // Counting on from the frozen value.
+            st.wrapping_sub(after)
+        };
     }
-    h.counter_csrs.inhibit = v;
+    h.mcountinhibit = v;
 }
 
 /// Is the CSR read-only (number bits 11:10 = 0b11, privileged spec section 2.1)?
@@ -238,7 +239,7 @@ pub fn read(h: &Hart, n: u32) -> Option<u32> {
         MIE => h.mie,
         MTVEC => h.mtvec,
         MSTATUSH => 0,
-        MCOUNTINHIBIT => h.counter_csrs.inhibit,
+        MCOUNTINHIBIT => h.mcountinhibit,
         MSCRATCH => h.mscratch,
         MEPC => h.mepc,
         MCAUSE => h.mcause,

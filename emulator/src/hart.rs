@@ -52,6 +52,8 @@ pub struct Hart {
     pub mepc: u32,
     pub mcause: u32,
     pub mtval: u32,
+    /// `mcountinhibit` (the counters it freezes are modelled in `csr`).
+    pub mcountinhibit: u32,
     /// Cycles the core has run: the emulator's statistic, which the reports print. CSR writes
     /// never change it; `mcycle` reads it through [`CounterCsrs`].
     pub cycle: u64,
@@ -61,11 +63,10 @@ pub struct Hart {
     /// Performance counters, kept by the timing model: the emulator's statistics, which the
     /// reports print; the `mhpmcounter` CSRs read them through [`CounterCsrs`].
     pub counters: Counters,
-    /// `mcountinhibit` and the architectural counter values the programs read and write, on top
-    /// of `cycle`, `instret` and `counters` (see `csr`). Boxed: only the CSR instructions use it,
-    /// and its 300 bytes in line made the hart bigger and the fast loops slower (the timing
-    /// model's by about 10 % on a load/store/multiply loop, with the same machine code).
-    pub counter_csrs: Box<CounterCsrs>,
+    /// The architectural counter values the programs read and write, on top of `cycle`,
+    /// `instret` and `counters` (see `csr`): one word per counter, in line. Not boxed: a type
+    /// with a destructor in `Hart` cost the 9-core timed loop 5 % more host instructions.
+    pub counter_csrs: CounterCsrs,
 }
 
 impl Hart {
@@ -91,10 +92,11 @@ impl Hart {
             mepc: 0,
             mcause: 0,
             mtval: 0,
+            mcountinhibit: 0,
             cycle: 0,
             instret: 0,
             counters: Counters::default(),
-            counter_csrs: Box::default(),
+            counter_csrs: CounterCsrs::default(),
         }
     }
 
