@@ -16,6 +16,8 @@ pub mod machine;
 pub mod memory;
 pub mod outcome;
 pub mod scheduler;
+#[cfg(test)]
+mod test_rng;
 pub mod timing;
 pub mod trace;
 

@@ -223,13 +223,8 @@ mod tests {
 
     #[test]
     fn agrees_with_the_plain_rule() {
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut rng = crate::test_rng::XorShift::new(0x2545_f491_4f6c_dd1du64);
+        let mut next = || rng.next();
         for _ in 0..20_000 {
             let n = 1 + (next() % 9) as usize;
             // Few distinct clocks, so ties are common.
@@ -246,13 +241,8 @@ mod tests {
 
     #[test]
     fn the_doubled_keys_agree_with_pick() {
-        let mut x = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut rng = crate::test_rng::XorShift::new(0x9e37_79b9_7f4a_7c15u64);
+        let mut next = || rng.next();
         for _ in 0..5_000 {
             let n = 1 + (next() % 9) as usize;
             let mut clock: Vec<u64> = (0..n).map(|_| 1000 + next() % 4).collect();

@@ -229,13 +229,8 @@ mod tests {
     /// function's on random operands and immediates, for the 32-bit and the compressed rows.
     #[test]
     fn ops_agree_with_their_exec_functions() {
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut rng = crate::test_rng::XorShift::new(0x2545_f491_4f6c_dd1du64);
+        let mut next = || rng.next();
         let mut bus = Bus::gap9(0);
         let mut buses = (Bus::gap9(0), Bus::gap9(0));
         let mut checked = [0u32; 38];

@@ -698,13 +698,8 @@ mod tests {
     /// [`CoreTiming::complete`] does, from random scoreboard states.
     #[test]
     fn in_line_completion_agrees_with_the_general_one() {
-        let mut x = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut rng = crate::test_rng::XorShift::new(0x9e37_79b9_7f4a_7c15u64);
+        let mut next = || rng.next();
         // add a0,a1,a2; addi a0,a0,1; mul a3,a0,a1; beq a0,a1,8; lw a4,4(a0); sw a4,8(a1);
         // flw fa0,0(a0); lh a5,2(a0)
         let words = [
