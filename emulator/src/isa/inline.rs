@@ -6,9 +6,11 @@
 //! Each [`Op`] stands for one exec function and has exactly its semantics: the decoder gives an
 //! instruction the op of its row's exec function ([`Op::of`]), so the compressed forms that
 //! expand to these instructions share them, and rows with any other exec function get
-//! [`Op::None`] (the general path). A test checks every op against its exec function on random
-//! operands. The exec functions of `flw` and `fsw` first require `mstatus.FS` on; the fast loop
-//! tests it before it runs them in line.
+//! [`Op::None`] (the general path). The match is by function address, so those exec functions
+//! are `#[inline(never)]` (one copy each); were one found under another address, its instructions
+//! would only take the general path, and the test that checks every op against its exec function
+//! on random operands also requires that every op is decoded. The exec functions of `flw` and
+//! `fsw` first require `mstatus.FS` on; the fast loop tests it before it runs them in line.
 
 use super::operands::sext;
 use super::{f, m, rv32i, Class, ExecFn};
