@@ -127,6 +127,12 @@ pub enum Class {
     MulH,
     /// Integer divide or remainder: blocking, latency depends on the divisor.
     Div,
+    /// Load into an integer or float register.
+    Load,
+    /// Store from an integer or float register.
+    Store,
+    /// Atomic memory operation (LR/SC/AMO).
+    Amo,
     /// Conditional branch.
     Branch,
     /// `jal`.
@@ -135,22 +141,14 @@ pub enum Class {
     Jalr,
     /// CSR access.
     Csr,
-    /// System instruction (ecall, ebreak, mret, wfi, fence).
-    System,
-    // The classes from here on request a shared unit (memory, an FPU instance, the divider):
-    // `timing::shared_class` is one comparison.
-    /// Load into an integer or float register.
-    Load,
-    /// Store from an integer or float register.
-    Store,
-    /// Atomic memory operation (LR/SC/AMO).
-    Amo,
     /// Floating-point operation on a shared FPU instance (add, mul, fma, convert, compare, move).
     Fpu,
     /// fp32 divide or square root on the cluster's shared divide/square-root unit.
     FDivSqrt,
     /// fp16 divide or square root on the shared divide/square-root unit.
     FDivSqrtH,
+    /// System instruction (ecall, ebreak, mret, wfi, fence).
+    System,
     /// Event-unit wait load (`cv.elw`).
     EventLoad,
 }

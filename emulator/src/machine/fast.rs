@@ -93,10 +93,6 @@ impl Machine {
                 let cores = &mut cores[..n];
                 // The scheduler's keys; within this loop only the running core's changes.
                 let mut keys = scheduler::Doubled::new(clock, parked, asleep);
-                // The core won the pick at its key (its clock, or the cycle of the request it
-                // stopped before): a request at that cycle goes first, any later one is tested
-                // against the limit. The pick gives the key of each next core.
-                let mut won = clock[c].max(parked[c]).saturating_add(1);
                 // One turn per iteration: switching cores stays inside this loop.
                 'turn: loop {
                     let h = &mut harts[c];
@@ -104,8 +100,10 @@ impl Machine {
                     // The core's clock lives in a local for the turn.
                     let mut now = clock[c];
                     bus.core = c as u32;
-                    // Later instructions of the turn request later than the key, so one bound
-                    // serves the whole turn.
+                    // The core won the pick at its key: a request at that cycle goes first, any
+                    // later one is tested against the limit. Later instructions of the turn
+                    // request later than the key, so one bound serves the whole turn.
+                    let won = now.max(parked[c]).saturating_add(1);
                     let lim = limit.max(won);
                     let lim_ahead = limit.saturating_add(RUN_AHEAD).max(won);
                     let mut pos = cursor[c].at(h.pc);
@@ -352,7 +350,6 @@ impl Machine {
                     }
                     *rr = if ch.core + 1 == n { 0 } else { ch.core + 1 };
                     c = ch.core;
-                    won = ch.clock.saturating_add(1);
                     limit = ch.second.min(max_cycles.saturating_add(1));
                     continue 'turn;
                 }

@@ -616,7 +616,18 @@ impl CoreTiming {
 /// (System instructions, `ecall`, `mret`, `wfi` and the like, reach none.)
 #[inline(always)]
 fn shared_class(class: Class) -> bool {
-    class as u8 >= Class::Load as u8
+    !matches!(
+        class,
+        Class::Alu
+            | Class::Mul
+            | Class::MulH
+            | Class::Div
+            | Class::Branch
+            | Class::Jal
+            | Class::Jalr
+            | Class::Csr
+            | Class::System
+    )
 }
 
 /// The accesses of a load, store or atomic (timing class `class`) of `size` bytes at `addr`,
@@ -681,25 +692,6 @@ impl Banks {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// The one comparison of `shared_class` depends on the order of `Class`: every class that
-    /// reaches a shared unit comes after every class that does not. (The match is exhaustive, so
-    /// a new class must be placed here too.)
-    #[test]
-    fn shared_classes_are_the_ones_that_reach_shared_units() {
-        use Class::*;
-        let all = [
-            Alu, Mul, MulH, Div, Branch, Jal, Jalr, Csr, System, Load, Store, Amo, Fpu, FDivSqrt,
-            FDivSqrtH, EventLoad,
-        ];
-        for c in all {
-            let reaches = match c {
-                Alu | Mul | MulH | Div | Branch | Jal | Jalr | Csr | System => false,
-                Load | Store | Amo | Fpu | FDivSqrt | FDivSqrtH | EventLoad => true,
-            };
-            assert_eq!(shared_class(c), reaches, "{c:?}");
-        }
-    }
 
     /// For every kind of instruction the fast loop runs in line, [`CoreTiming::complete_inline`]
     /// leaves the core (clock, scoreboard, counters) and the shared units exactly as
