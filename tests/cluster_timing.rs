@@ -342,31 +342,44 @@ fn requests_after_operand_waits_and_fetches_arrive_in_time_order() {
 }
 
 #[test]
-fn misaligned_second_accesses_are_reported_when_late() {
-    // A misaligned word load that crosses a word is two accesses, the second after the first is
-    // granted; with 8 cores on the same banks the second can come after another core's request.
-    // The run must say so (the `model check:` line) rather than hide it.
-    let body = repeat("lw a0, 2(s2)", 32);
-    let elf = assemble("misaligned_late", &team_program(8, "", &body), ATTRS);
-    let out = common::mclsim(&["run", elf.to_str().unwrap(), "--cores", "8", "--json"]);
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let late = v["late_requests"].as_u64().unwrap();
-    assert!(late > 0, "{v}");
-    let out = common::mclsim(&["run", elf.to_str().unwrap(), "--cores", "8"]);
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        text.contains(&format!(
-            "model check: {late} requests reached a shared unit out of time order"
-        )),
-        "{text}"
+fn second_accesses_reach_the_banks_in_time_order() {
+    // A misaligned word load that crosses a word is two accesses, an atomic a read and a write;
+    // the second is requested when the first is granted. With 8 cores on the same banks it comes
+    // after other cores' requests, and must wait for them like any request (the core stops
+    // between the two). `run` asserts that no request reached a bank out of time order.
+    let run_body =
+        |name: &str, body: &str| run(&assemble(name, &team_program(8, "", body), ATTRS), 8);
+    for (name, body) in [
+        ("misaligned_late", repeat("lw a0, 2(s2)", 32)),
+        (
+            "lrsc_late",
+            repeat("lr.w a0, (s2)\n    sc.w a1, a0, (s2)", 16),
+        ),
+        ("aligned_on_time", repeat("lw a0, 4(s2)", 32)),
+    ] {
+        run_body(name, &body);
+    }
+    // 8 cores x 32 `amoadd.w` on one word: 512 accesses through one bank, one grant per cycle,
+    // so the region of the last core to finish lasts at least 512 cycles (it also waits for its
+    // own accesses and the region's markers: a few cycles more). Each core on its own word (own
+    // bank): 2 cycles per atomic, no contention.
+    let region = |o: &Outcome| o.regions.iter().map(|r| r.counters.cycles).max().unwrap();
+    let same = run_body("amo_same_word", &repeat("amoadd.w a0, s5, (s2)", 32));
+    assert!((512..=520).contains(&region(&same)), "{}", region(&same));
+    let own = format!(
+        "slli t3, s1, 2\n    add t3, t3, s2\n{}",
+        repeat("amoadd.w a0, s5, (t3)", 32)
     );
-    // The same loads aligned: every request in time order.
-    let aligned = assemble(
-        "aligned_on_time",
-        &team_program(8, "", &repeat("lw a0, 4(s2)", 32)),
-        ATTRS,
+    let spread = run_body("amo_own_word", &own);
+    assert!((64..70).contains(&region(&spread)), "{}", region(&spread));
+    assert_eq!(
+        spread
+            .cores
+            .iter()
+            .map(|c| c.counters.tcdm_contention)
+            .sum::<u64>(),
+        0
     );
-    assert_eq!(run(&aligned, 8).late_requests, 0);
 }
 
 #[test]

@@ -14,9 +14,10 @@
 //! an instruction-cache refill before its request (`ClusterTiming::key`). A core runs on while its
 //! requests come before every other core's time, and until an access needs the bus's attention
 //! (an event-unit or DMA access, a marker): that may wake cores or queue DMA beats at earlier
-//! cycles, so the scheduler picks again. The shared units count any request that still arrives
-//! out of order (`Outcome::late_requests`). A sleeping core costs no host time and resumes at the
-//! cycle its event arrives.
+//! cycles, so the scheduler picks again. An instruction with two accesses (misaligned across a
+//! word, atomic) leaves the second for its core's next turn (`CoreTiming::finish_pending`). The
+//! shared units count any request that still arrives out of order (`Outcome::late_requests`). A
+//! sleeping core costs no host time and resumes at the cycle its event arrives.
 //!
 //! Functional mode (`Config::timing = false`) skips the timing model: one cycle per instruction,
 //! cores take turns a quantum of instructions at a time, deterministic as well.
@@ -134,7 +135,9 @@ impl Machine {
             t.trace = trace.is_some();
         }
         let exit = if self.timing.is_some() {
-            self.run_timed(&mut trace)
+            let exit = self.run_timed(&mut trace);
+            self.finish_pending();
+            exit
         } else {
             loop {
                 if let Some(e) = self.run_round(&mut trace) {
@@ -163,6 +166,21 @@ impl Machine {
             console: std::mem::take(&mut self.bus.console),
             timed: self.timing.is_some(),
             late_requests: self.timing.as_ref().map_or(0, |t| t.units.late_requests()),
+        }
+    }
+
+    /// At the end of a timed run: the accesses cores left for later are made (in core order;
+    /// nothing else runs after them), so each core's counters and cycles include its last
+    /// instruction whole.
+    fn finish_pending(&mut self) {
+        let Some(t) = self.timing.as_mut() else {
+            return;
+        };
+        for (c, h) in self.harts.iter_mut().enumerate() {
+            if t.cores[c].has_pending() {
+                t.cores[c].finish_pending(&mut t.units, &mut t.clock[c], &mut h.counters);
+                h.cycle = t.clock[c];
+            }
         }
     }
 
@@ -338,6 +356,9 @@ impl Machine {
             self.rr = if c + 1 == n { 0 } else { c + 1 };
             let limit = second.min(self.max_cycles.saturating_add(1));
             if trace.is_none() {
+                if self.finish_access(c, limit) {
+                    continue;
+                }
                 // The fast loop may switch cores itself; whatever it returns, pick again.
                 let (c, step) = self.run_timed_until(c, limit);
                 match step {
@@ -458,6 +479,13 @@ impl Machine {
     /// (its step traps).
     fn gate(&mut self, c: usize, lim: u64) -> bool {
         let h = &mut self.harts[c];
+        let t = self.timing.as_mut().expect("timing mode");
+        // Accesses the last instruction left for later are made first (the core won its turn at
+        // their cycle).
+        if t.cores[c].has_pending() {
+            t.cores[c].finish_pending(&mut t.units, &mut t.clock[c], &mut h.counters);
+            t.key[c] = 0;
+        }
         let Ok(inst) = self.cache.get(h.pc, &mut self.bus) else {
             return false;
         };
@@ -483,10 +511,30 @@ impl Machine {
         }
     }
 
-    /// One instruction on core `c` with the timing model.
+    /// Core `c` won its turn with `limit` the other cores' earliest time: make the accesses its
+    /// last instruction left for later ([`CoreTiming::finish_pending`]), if any. True if the
+    /// core's next request then comes at or after `limit`, so that the others go first (the turn
+    /// was won for the access just made).
+    fn finish_access(&mut self, c: usize, limit: u64) -> bool {
+        let t = self.timing.as_mut().expect("timing mode");
+        if !t.cores[c].has_pending() {
+            return false;
+        }
+        let h = &mut self.harts[c];
+        t.cores[c].finish_pending(&mut t.units, &mut t.clock[c], &mut h.counters);
+        t.key[c] = 0;
+        h.cycle = t.clock[c];
+        t.clock[c] >= limit
+    }
+
+    /// One instruction on core `c` with the timing model (none while the core has an access
+    /// left for later: it waits for its turn).
     #[inline(always)]
     fn step_timed(&mut self, c: usize, trace: &mut Option<&mut Tracer>) -> Step {
         let timing = self.timing.as_mut().expect("timing mode");
+        if timing.cores[c].has_pending() {
+            return Step::Ran;
+        }
         // The core runs on: it is no longer stopped before a request.
         timing.key[c] = 0;
         let early = std::mem::take(&mut timing.early[c]);

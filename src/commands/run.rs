@@ -221,8 +221,8 @@ fn print_table(name: &str, entry: u32, o: &Outcome) {
     );
     if o.late_requests > 0 {
         println!(
-            "model check: {} requests reached a shared unit out of time order (the known case: the \
-             second access of a misaligned or atomic instruction); their contention is approximate",
+            "model check: {} requests reached a shared unit out of time order (a scheduler bug: \
+             no such case is known); their contention is approximate",
             o.late_requests
         );
     }

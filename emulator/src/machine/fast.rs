@@ -331,6 +331,13 @@ impl Machine {
                             }
                         }
                     };
+                    if core.has_pending() {
+                        // The last instruction left an access for later (its clock was set past
+                        // every bound, so that nothing ran after it): the core waits for its turn
+                        // at the access's cycle.
+                        now = core.pending_at();
+                        key = now;
+                    }
                     clock[c] = now;
                     parked[c] = key;
                     keys.set(c, now.max(key));
@@ -345,7 +352,8 @@ impl Machine {
                     let Some(ch) = keys.pick(*rr) else {
                         break exit;
                     };
-                    if ch.clock > max_cycles {
+                    if ch.clock > max_cycles || cores[ch.core].has_pending() {
+                        // (A core with an access left for later resumes through the entry.)
                         break exit;
                     }
                     *rr = if ch.core + 1 == n { 0 } else { ch.core + 1 };
@@ -365,6 +373,16 @@ impl Machine {
             if !matches!(step, Step::Ran) || self.rescan {
                 return (c, step);
             }
+            if self
+                .timing
+                .as_ref()
+                .is_some_and(|t| t.cores[c].has_pending())
+            {
+                // An access left for later (by the step, or before a page lookup that failed):
+                // the scheduler picks the next turn.
+                return (c, step);
+            }
+
             if self.core_time(c) >= limit {
                 return (c, Step::Ran);
             }

@@ -8,8 +8,7 @@
 //! exact arbitration; among requests of the same cycle the scheduler's rotating order plays the
 //! round-robin arbiter.
 //! Each set of banks checks that order: a request earlier than one it already granted is counted
-//! as late ([`Banks::late`]; runs report the total, which is 0 unless an instruction's second
-//! access, of a misaligned or atomic access, comes after another core's request).
+//! as late ([`Banks::late`]; runs report the total, which the scheduler keeps at 0).
 
 /// A set of banks, each busy for `busy` cycles per granted request.
 #[derive(Clone, Debug)]

@@ -27,8 +27,11 @@
 //! whose next request comes first: [`CoreTiming::issue`] computes when an instruction's first
 //! shared request happens (after its fetch and operand waits) before it executes, and a core whose
 //! request would come after another core's time stops there with that cycle as its scheduler
-//! key. So contention comes out of the model, not from a factor; [`Units::late_requests`]
-//! counts what still arrives out of order (second accesses of misaligned or atomic instructions).
+//! key. An instruction with two accesses (a misaligned word that crosses a word, an atomic
+//! read-modify-write) makes its second one later than its first: if that comes at or after the
+//! turn's bound, the core stops between them ([`CoreTiming::finish_pending`]). So contention comes
+//! out of the model, not from a factor; [`Units::late_requests`] counts any request that still
+//! arrives out of order (none is known).
 
 pub mod banks;
 pub mod icache;
@@ -61,6 +64,19 @@ pub struct CoreTiming {
     /// The pc of an instruction whose fetch is done but which has not executed yet (it stopped
     /// before its request, or the general step runs it): it is not fetched twice.
     fetched: u32,
+    /// The later accesses of the last instruction, not made yet (see [`CoreTiming::finish_pending`]).
+    pending: Pending,
+}
+
+/// Accesses of an executed instruction still to be requested (its second word, or the write of
+/// an atomic), from cycle `at`, and the register that receives the loaded data.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Pending {
+    words: [u32; 2],
+    /// How many of `words` (0: nothing pending).
+    n: u8,
+    at: u64,
+    dst: u8,
 }
 
 impl CoreTiming {
@@ -71,6 +87,51 @@ impl CoreTiming {
             prev_dst: [0; 2],
             fetch_line: u32::MAX,
             fetched: u32::MAX,
+            pending: Pending::default(),
+        }
+    }
+
+    /// Does the core have accesses still to make ([`CoreTiming::finish_pending`])? It runs nothing
+    /// else before they are made.
+    #[inline(always)]
+    pub fn has_pending(&self) -> bool {
+        self.pending.n != 0
+    }
+
+    /// The cycle of the first access left for later.
+    #[inline(always)]
+    pub fn pending_at(&self) -> u64 {
+        self.pending.at
+    }
+
+    /// Make the accesses an instruction left for later, now that the core's turn has come at
+    /// their cycle (the machine keys the core by [`CoreTiming::pending_at`]): the loaded data's
+    /// ready time and `*clock` (the earliest issue of the next instruction) become what one
+    /// uninterrupted accounting would have given.
+    ///
+    /// Why later: an instruction with two accesses (a misaligned word that crosses a word, an
+    /// atomic's read then write) requests the second when the first is granted, after the cycle
+    /// the core won its turn at. Other cores may have requests before that cycle; the second
+    /// access waits for them as any request does. (When no other core comes first, the scheduler
+    /// picks this core again at once.)
+    pub fn finish_pending(&mut self, units: &mut Units, clock: &mut u64, k: &mut Counters) {
+        let p = std::mem::take(&mut self.pending);
+        if p.n == 0 {
+            return;
+        }
+        let (mut at, mut ready) = (p.at, p.at);
+        for &w in &p.words[..p.n as usize] {
+            (at, ready) = word_access(units, w, at, k);
+        }
+        self.write(p.dst, ready, Producer::Load);
+        *clock = at;
+    }
+
+    /// Keep what `memory` left for later; the instruction's data goes to register `dst`.
+    #[inline(always)]
+    fn defer(&mut self, rest: Option<Pending>, dst: u8) {
+        if let Some(p) = rest {
+            self.pending = Pending { dst, ..p };
         }
     }
 }
@@ -248,6 +309,10 @@ impl ClusterTiming {
         let access = || ex.access.unwrap_or((0, 4));
         let issued =
             self.cores[c].account(&mut self.units, &mut self.clock[c], c, inst, ex, access, k);
+        if self.cores[c].has_pending() {
+            // Its later accesses wait for the core's turn at their cycle.
+            self.clock[c] = self.cores[c].pending_at();
+        }
         if self.trace {
             self.last = issued;
         }
@@ -444,7 +509,8 @@ impl CoreTiming {
             }
             Class::Load | Class::Store | Class::Amo | Class::EventLoad => {
                 let (addr, size) = access();
-                let (at, ready) = memory(units, inst.class, issue, addr, size, k);
+                let (at, ready, rest) = memory(units, inst.class, issue, addr, size, k);
+                self.defer(rest, inst.regs.dst[0]);
                 (at, ready, Producer::Load, issue + 1)
             }
             Class::Fpu => {
@@ -558,7 +624,8 @@ impl CoreTiming {
                 issue + pen
             }
             Done::Memory { addr, size } => {
-                let (at, ready) = memory(units, inst.class, issue, addr, size, k);
+                let (at, ready, rest) = memory(units, inst.class, issue, addr, size, k);
+                self.defer(rest, d0);
                 self.write(d0, ready, Producer::Load);
                 at
             }
@@ -630,10 +697,16 @@ fn shared_class(class: Class) -> bool {
     )
 }
 
+/// The cycle a core's clock is set to while it has accesses left for later: past every bound of
+/// the scheduler, so that it runs nothing else until the machine sets its clock to
+/// [`CoreTiming::pending_at`].
+pub const BLOCKED: u64 = u64::MAX / 2;
+
 /// The accesses of a load, store or atomic (timing class `class`) of `size` bytes at `addr`,
 /// issued at `issue`: one per word, a second when a misaligned access crosses a word, and the
 /// write of an atomic read-modify-write. Returns (earliest issue of the next instruction, cycle
-/// the loaded data is ready).
+/// the loaded data is ready, the accesses not made). The first access is made; the others come
+/// back, and the first value is then [`BLOCKED`].
 #[inline(always)]
 fn memory(
     units: &mut Units,
@@ -642,36 +715,52 @@ fn memory(
     addr: u32,
     size: u32,
     k: &mut Counters,
-) -> (u64, u64) {
+) -> (u64, u64, Option<Pending>) {
     if class == Class::Store {
         k.stores += 1;
     } else {
         k.loads += 1;
     }
-    let mut words = [addr & !3; 3];
-    let mut n = 1;
+    let (at, ready) = word_access(units, addr & !3, issue, k);
+    if (addr & 3) + size > 4 || class == Class::Amo {
+        return (BLOCKED, ready, Some(later(class, addr, size, at)));
+    }
+    (at, ready, None)
+}
+
+/// The accesses after the first of an access that crosses a word, or of an atomic (its write),
+/// from cycle `at`.
+#[cold]
+#[inline(never)]
+fn later(class: Class, addr: u32, size: u32, at: u64) -> Pending {
+    let mut p = Pending {
+        at,
+        ..Pending::default()
+    };
     if (addr & 3) + size > 4 {
-        words[n] = (addr + size - 1) & !3;
-        n += 1;
+        p.words[p.n as usize] = (addr + size - 1) & !3;
+        p.n += 1;
     }
     if class == Class::Amo {
-        n += 1;
+        p.words[p.n as usize] = addr & !3;
+        p.n += 1;
     }
-    let mut at = issue;
-    let mut ready = issue;
-    for &w in &words[..n] {
-        let to = target(w);
-        let (g, lat) = units.access(to, w, at, k);
-        let resume = g + 1.max(lat.saturating_sub(1));
-        match to {
-            Target::L2 => k.l2_wait += resume - at - 1,
-            Target::Periph => k.periph_stall += resume - at - 1,
-            _ => {}
-        }
-        ready = g + lat + pl::LOAD_USE;
-        at = resume;
+    p
+}
+
+/// One word access of a load or store requested at `at`: (when the core may go on, when the data
+/// is ready).
+#[inline(always)]
+fn word_access(units: &mut Units, w: u32, at: u64, k: &mut Counters) -> (u64, u64) {
+    let to = target(w);
+    let (g, lat) = units.access(to, w, at, k);
+    let resume = g + 1.max(lat.saturating_sub(1));
+    match to {
+        Target::L2 => k.l2_wait += resume - at - 1,
+        Target::Periph => k.periph_stall += resume - at - 1,
+        _ => {}
     }
-    (at, ready)
+    (resume, g + lat + pl::LOAD_USE)
 }
 
 /// CSRs whose access costs 4 cycles: `mstatus`, the counters and the performance counters
