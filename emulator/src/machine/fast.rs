@@ -107,6 +107,9 @@ impl Machine {
                     let lim = limit.max(won);
                     let lim_ahead = limit.saturating_add(RUN_AHEAD).max(won);
                     let mut pos = cursor[c].at(h.pc);
+                    // The instruction the core stopped before was issued then (and only its shared
+                    // request waited for this turn): not again.
+                    let mut known = core.stopped_issue(h.pc, now).filter(|&i| i < lim);
                     // Where the core stops, the cycle of its next shared request.
                     let mut key = 0;
                     let exit = 'page: loop {
@@ -129,7 +132,9 @@ impl Machine {
                             // An instruction whose first shared request would come at or after the
                             // limit waits for the other cores; others may run past the limit, but
                             // only for a bounded stretch (a core spinning in `j .` must yield).
-                            let issue = if now >= lim_ahead {
+                            let issue = if let Some(i) = known.take() {
+                                Ok(i)
+                            } else if now >= lim_ahead {
                                 Err(now)
                             } else {
                                 core.issue(units, &mut now, pc, inst, lim, &mut h.counters)

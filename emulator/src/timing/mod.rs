@@ -66,6 +66,17 @@ pub struct CoreTiming {
     fetched: u32,
     /// The later accesses of the last instruction, not made yet (see [`CoreTiming::finish_pending`]).
     pending: Pending,
+    /// Where the core last stopped before a shared request ([`CoreTiming::stopped_issue`]).
+    stop: Stop,
+}
+
+/// An instruction the core stopped before because its first shared request came too late: its
+/// pc, the core's clock then (after the instruction's fetch) and its issue cycle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Stop {
+    pc: u32,
+    now: u64,
+    issue: u64,
 }
 
 /// Accesses of an executed instruction still to be requested (its second word, or the write of
@@ -88,7 +99,21 @@ impl CoreTiming {
             fetch_line: u32::MAX,
             fetched: u32::MAX,
             pending: Pending::default(),
+            stop: Stop {
+                pc: u32::MAX,
+                now: 0,
+                issue: 0,
+            },
         }
+    }
+
+    /// The issue cycle [`CoreTiming::issue`] gave the instruction at `pc` when the core stopped
+    /// before it (its shared request came at or after the bound) with its clock at `now`, if it
+    /// did. The clock only grows, so the same pc and clock mean nothing of the core changed since
+    /// (its fetch is done, its sources are where they were): issuing it again gives that cycle.
+    #[inline(always)]
+    pub fn stopped_issue(&self, pc: u32, now: u64) -> Option<u64> {
+        (self.stop.pc == pc && self.stop.now == now).then_some(self.stop.issue)
     }
 
     /// Does the core have accesses still to make ([`CoreTiming::finish_pending`])? It runs nothing
@@ -430,6 +455,11 @@ impl CoreTiming {
         let [s0, s1, s2] = inst.regs.src.map(|s| self.ready[s as usize]);
         let issue = (*now).max(s0.max(s1).max(s2));
         if issue >= lim && shared_class(inst.class) {
+            self.stop = Stop {
+                pc,
+                now: *now,
+                issue,
+            };
             return Err(issue);
         }
         Ok(issue)
