@@ -159,6 +159,35 @@ pub fn fmadd<F: FReg, const NEG_PROD: bool, const NEG_ADD: bool>(
     put_f::<F>(h, i.rd, r)
 }
 
+/// The single-precision arithmetic the timed fast loop runs in line (`isa::inline`), one copy
+/// each so that it finds them by their address.
+macro_rules! one_copy {
+    ($($(#[$doc:meta])* $name:ident = $f:expr;)*) => {$(
+        $(#[$doc])*
+        #[inline(never)]
+        pub fn $name(h: &mut Hart, i: &Inst, bus: &mut Bus) -> Next {
+            $f(h, i, bus)
+        }
+    )*};
+}
+
+one_copy! {
+    /// `fadd.s`.
+    fadd_s = fadd::<F32>;
+    /// `fsub.s`.
+    fsub_s = fsub::<F32>;
+    /// `fmul.s`.
+    fmul_s = fmul::<F32>;
+    /// `fmadd.s`.
+    fmadd_s = fmadd::<F32, false, false>;
+    /// `fmsub.s`.
+    fmsub_s = fmadd::<F32, false, true>;
+    /// `fnmsub.s`.
+    fnmsub_s = fmadd::<F32, true, false>;
+    /// `fnmadd.s`.
+    fnmadd_s = fmadd::<F32, true, true>;
+}
+
 /// `fsgnj` (`OP` 0), `fsgnjn` (1), `fsgnjx` (2).
 pub fn fsgnj<F: FReg, const OP: u8>(h: &mut Hart, i: &Inst, _: &mut Bus) -> Next {
     require_fs!(h, i);
@@ -257,13 +286,13 @@ use Class::{FDivSqrt, Fpu};
 pub static ENCODINGS: &[Encoding] = &[
     Encoding::new("f", "flw", M_LS, 0x2007, o::i, " {fd}, {imm}({rs1})", Class::Load, flw),
     Encoding::new("f", "fsw", M_LS, 0x2027, o::s, " {fs2}, {imm}({rs1})", Class::Store, fsw),
-    Encoding::new("f", "fmadd.s", M_R4, 0x43, o::r4, T_R4, Fpu, fmadd::<F32, false, false>),
-    Encoding::new("f", "fmsub.s", M_R4, 0x47, o::r4, T_R4, Fpu, fmadd::<F32, false, true>),
-    Encoding::new("f", "fnmsub.s", M_R4, 0x4b, o::r4, T_R4, Fpu, fmadd::<F32, true, false>),
-    Encoding::new("f", "fnmadd.s", M_R4, 0x4f, o::r4, T_R4, Fpu, fmadd::<F32, true, true>),
-    Encoding::new("f", "fadd.s", M_RM, 0x0000_0053, o::r_rm, T_RRR, Fpu, fadd::<F32>),
-    Encoding::new("f", "fsub.s", M_RM, 0x0800_0053, o::r_rm, T_RRR, Fpu, fsub::<F32>),
-    Encoding::new("f", "fmul.s", M_RM, 0x1000_0053, o::r_rm, T_RRR, Fpu, fmul::<F32>),
+    Encoding::new("f", "fmadd.s", M_R4, 0x43, o::r4, T_R4, Fpu, fmadd_s),
+    Encoding::new("f", "fmsub.s", M_R4, 0x47, o::r4, T_R4, Fpu, fmsub_s),
+    Encoding::new("f", "fnmsub.s", M_R4, 0x4b, o::r4, T_R4, Fpu, fnmsub_s),
+    Encoding::new("f", "fnmadd.s", M_R4, 0x4f, o::r4, T_R4, Fpu, fnmadd_s),
+    Encoding::new("f", "fadd.s", M_RM, 0x0000_0053, o::r_rm, T_RRR, Fpu, fadd_s),
+    Encoding::new("f", "fsub.s", M_RM, 0x0800_0053, o::r_rm, T_RRR, Fpu, fsub_s),
+    Encoding::new("f", "fmul.s", M_RM, 0x1000_0053, o::r_rm, T_RRR, Fpu, fmul_s),
     Encoding::new("f", "fdiv.s", M_RM, 0x1800_0053, o::r_rm, T_RRR, FDivSqrt, fdiv::<F32>),
     Encoding::new("f", "fsqrt.s", M_RM2, 0x5800_0053, o::r_rm, T_RR, FDivSqrt, fsqrt::<F32>),
     Encoding::new("f", "fsgnj.s", M_F3, 0x2000_0053, o::r, T_SGNJ, Fpu, fsgnj::<F32, 0>),

@@ -1,7 +1,8 @@
 //! The instructions the timed fast loop executes in line, without the call through the decoded
 //! instruction's `exec` and the generic accounting: the RV32I integer register-register and
-//! register-immediate operations, `lui`, the conditional branches, `mul`, and the loads and
-//! stores of RV32I and F, the most frequent instructions of compiled code.
+//! register-immediate operations, `lui`, the conditional branches, `mul`, the loads and stores of
+//! RV32I and F, and the single-precision add, subtract, multiply and fused multiply-adds, the most
+//! frequent instructions of compiled code.
 //!
 //! Each [`Op`] stands for one exec function and has exactly its semantics: the decoder gives an
 //! instruction the op of its row's exec function ([`Op::of`]), so the compressed forms that
@@ -11,7 +12,12 @@
 //! would only take the general path, and the test that checks every op against its exec function
 //! on random operands also requires that every op is decoded. The exec functions of `flw` and
 //! `fsw` first require `mstatus.FS` on; the fast loop tests it before it runs them in line.
+//!
+//! The float ops run in line only where their exec function would take the fast path of
+//! [`crate::isa::fpu::fast`] (`mstatus.FS` on, round to nearest even, a result that path proves);
+//! otherwise the instruction takes the general path, whose exec function gives the exact result.
 
+use super::fpu::{fast, Format, Fp, F32};
 use super::operands::sext;
 use super::{f, m, rv32i, Class, ExecFn};
 
@@ -63,10 +69,18 @@ pub enum Op {
     Sh,
     Sw,
     Fsw,
+    // Single-precision arithmetic (timing class Fpu): `rs1`, `rs2` and, for the fused ones, `rs3`.
+    FAdd,
+    FSub,
+    FMul,
+    FMadd,
+    FMsub,
+    FNmsub,
+    FNmadd,
 }
 
 /// The exec function each op stands for.
-const TABLE: [(ExecFn, Op); 37] = [
+const TABLE: [(ExecFn, Op); 44] = [
     (rv32i::add, Op::Add),
     (rv32i::sub, Op::Sub),
     (rv32i::sll, Op::Sll),
@@ -104,6 +118,13 @@ const TABLE: [(ExecFn, Op); 37] = [
     (rv32i::sh, Op::Sh),
     (rv32i::sw, Op::Sw),
     (f::fsw, Op::Fsw),
+    (f::fadd_s, Op::FAdd),
+    (f::fsub_s, Op::FSub),
+    (f::fmul_s, Op::FMul),
+    (f::fmadd_s, Op::FMadd),
+    (f::fmsub_s, Op::FMsub),
+    (f::fnmsub_s, Op::FNmsub),
+    (f::fnmadd_s, Op::FNmadd),
 ];
 
 impl Op {
@@ -117,6 +138,7 @@ impl Op {
         let expect = match op {
             Op::None => return Op::None,
             Op::Mul => Class::Mul,
+            _ if op.is_float() => Class::Fpu,
             _ if op.is_store() => Class::Store,
             _ if op.is_load() => Class::Load,
             _ if op.is_branch() => Class::Branch,
@@ -144,7 +166,13 @@ impl Op {
     /// Is it a load or a store?
     #[inline(always)]
     pub fn is_memory(self) -> bool {
-        self >= Op::Lb
+        (Op::Lb..=Op::Fsw).contains(&self)
+    }
+
+    /// Is it single-precision arithmetic?
+    #[inline(always)]
+    pub fn is_float(self) -> bool {
+        self >= Op::FAdd
     }
 
     /// Is it a load?
@@ -156,7 +184,7 @@ impl Op {
     /// Is it a store?
     #[inline(always)]
     pub fn is_store(self) -> bool {
-        self >= Op::Sb
+        (Op::Sb..=Op::Fsw).contains(&self)
     }
 
     /// Bytes a load or store accesses.
@@ -205,6 +233,23 @@ impl Op {
         }
     }
 
+    /// The result of a float op on the single-precision operands `a` (`rs1`), `b` (`rs2`) and `c`
+    /// (`rs3`, for the fused ones) rounded to nearest even, with its flags, if the fast path
+    /// proves it ([`fast`]); `None`: only the exact path of the exec function gives it.
+    #[inline(always)]
+    pub fn float(self, a: u32, b: u32, c: u32) -> Option<Fp> {
+        const S: u32 = F32::SIGN;
+        match self {
+            Op::FAdd => fast::add::<F32>(a, b),
+            Op::FSub => fast::add::<F32>(a, b ^ S),
+            Op::FMul => fast::mul::<F32>(a, b),
+            Op::FMadd => fast::fma::<F32>(a, b, c),
+            Op::FMsub => fast::fma::<F32>(a, b, c ^ S),
+            Op::FNmsub => fast::fma::<F32>(a ^ S, b, c),
+            _ => fast::fma::<F32>(a ^ S, b, c ^ S),
+        }
+    }
+
     /// Is a branch op taken on operands `a` (`rs1`) and `b` (`rs2`)?
     #[inline(always)]
     pub fn taken(self, a: u32, b: u32) -> bool {
@@ -235,7 +280,7 @@ mod tests {
         let mut next = || rng.next();
         let mut bus = Bus::gap9(0);
         let mut buses = (Bus::gap9(0), Bus::gap9(0));
-        let mut checked = [0u32; 38];
+        let mut checked = [0u32; TABLE.len() + 1];
         let rows: Vec<_> = registry()
             .rows
             .iter()
@@ -251,7 +296,9 @@ mod tests {
             if op == Op::None {
                 continue;
             }
-            checked[op as usize] += 1;
+            if !op.is_float() {
+                checked[op as usize] += 1;
+            }
             let mut h = Hart::new(0x8000_1000, 0);
             for r in 1..32 {
                 h.x[r] = match next() % 4 {
@@ -261,6 +308,34 @@ mod tests {
                 };
             }
             h.pc = 0x8000_1000;
+            if op.is_float() {
+                // As the fast loop runs it: in line only with FS on, RNE and a result the fast
+                // path proves; then exactly the exec function's result and flags.
+                for r in 0..32 {
+                    h.f[r] = random_f32(&mut next);
+                }
+                h.mstatus = if next() % 8 == 0 { 0 } else { 0x2000 };
+                h.frm = [0, 0, 0, 1, 4][next() as usize % 5];
+                h.fflags = (next() % 32) as u8;
+                let mut g = h.clone();
+                let got = (inst.exec)(&mut g, &inst, &mut bus);
+                let rne = h.rounding_mode(inst.rm) == Some(crate::isa::fpu::rm::RNE);
+                let r = op.float(h.f32(inst.rs1), h.f32(inst.rs2), h.f32(inst.rs3));
+                if let (true, true, Some(r)) = (h.fp_enabled(), rne, r) {
+                    let mut e = h.clone();
+                    e.set_f32(inst.rd, r.bits);
+                    e.raise_fflags(r.flags);
+                    assert_eq!(got, Next::Seq, "{}", inst.disasm());
+                    assert_eq!(
+                        (e.x, e.f, e.fflags, e.mstatus),
+                        (g.x, g.f, g.fflags, g.mstatus),
+                        "{}",
+                        inst.disasm()
+                    );
+                    checked[op as usize] += 1;
+                }
+                continue;
+            }
             if op.is_memory() {
                 // Aim most accesses at L1 (some misaligned, some faulting through x0).
                 let addr = map::L1_BASE + (next() as u32 % 0x100);
@@ -345,7 +420,28 @@ mod tests {
             }
         }
         for (i, n) in checked.iter().enumerate().skip(1) {
-            assert!(*n > 0, "op {i} never decoded");
+            assert!(
+                *n > 0,
+                "op {i} never decoded (or, for a float op, never in line)"
+            );
+        }
+    }
+
+    /// Random single-precision bits: mostly normal numbers of a few magnitudes (so that sums
+    /// and products stay in range and the fast path applies), some with few significant bits
+    /// (exact results, ties), and any bits (NaNs, infinities, subnormals, zeros).
+    fn random_f32(next: &mut impl FnMut() -> u64) -> u32 {
+        let r = next();
+        match r % 8 {
+            0 => r as u32 >> 8,
+            1 => ((r >> 8) as u32) & 0x807f_ffff | (((r >> 40) as u32 % 24 + 115) << 23),
+            2 => {
+                (r as u32 >> 3) & 0x8000_0000
+                    | ((r >> 40) as u32 % 3 + 126) << 23
+                    | (r as u32 >> 12) & 0x0070_0000
+            }
+            3 => (r >> 16) as u32,
+            _ => ((r >> 8) as u32) & 0x807f_ffff | (((r >> 40) as u32 % 8 + 124) << 23),
         }
     }
 }

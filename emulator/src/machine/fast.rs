@@ -4,10 +4,11 @@
 
 use super::{Machine, Step};
 use crate::decode_cache::{DecodeCache, SLOTS};
-use crate::isa::{inline::Op, Class, Inst, Next};
+use crate::isa::{fpu, inline::Op, Class, Inst, Next};
 use crate::memory::Bus;
 use crate::scheduler;
 use crate::timing::{ClusterTiming, Done, Executed};
+use cost_models::cluster::FPU_INSTANCES;
 
 /// Cycles a core may run past the next core's clock on instructions that touch no shared
 /// resource (its private timing is unaffected; the bound keeps a spinning core from running away).
@@ -197,44 +198,66 @@ impl Machine {
                                 }
                                 continue;
                             }
-                            if op != Op::None {
-                                // In line: no call, no bus, no trap (see `isa::inline`).
+                            // In line (see `isa::inline`): what an instruction that goes straight
+                            // on did; a taken branch goes on below, anything else (and a float
+                            // operation the fast path cannot prove) takes the general path.
+                            let straight = if op.is_float() {
+                                let r = if h.fp_enabled()
+                                    && h.rounding_mode(inst.rm) == Some(fpu::rm::RNE)
+                                {
+                                    op.float(h.f32(inst.rs1), h.f32(inst.rs2), h.f32(inst.rs3))
+                                } else {
+                                    None
+                                };
+                                r.map(|r| {
+                                    h.set_f32(inst.rd, r.bits);
+                                    h.raise_fflags(r.flags);
+                                    Done::Fpu {
+                                        unit: c % FPU_INSTANCES as usize,
+                                    }
+                                })
+                            } else if op != Op::None {
+                                // No call, no bus, no trap.
                                 let a = h.x(inst.rs1);
                                 let b = if op.uses_rs2() {
                                     h.x(inst.rs2)
                                 } else {
                                     inst.imm as u32
                                 };
-                                h.instret += 1;
-                                if !op.is_branch() || !op.taken(a, b) {
-                                    if !op.is_branch() {
-                                        h.set_x(inst.rd, op.value(a, b));
-                                    }
-                                    h.pc = pc.wrapping_add(inst.len as u32);
-                                    s += inst.len as usize / 2;
-                                    let done = if op.is_branch() {
-                                        Done::Branch {
-                                            taken: false,
-                                            misaligned: false,
-                                        }
-                                    } else if op == Op::Mul {
-                                        Done::Mul
-                                    } else {
-                                        Done::Alu
-                                    };
-                                    core.complete_inline(
-                                        units,
-                                        &mut now,
-                                        inst,
-                                        issue,
-                                        done,
-                                        &mut h.counters,
-                                    );
-                                    if s >= SLOTS {
-                                        continue 'page;
-                                    }
-                                    continue;
+                                if !op.is_branch() {
+                                    h.set_x(inst.rd, op.value(a, b));
+                                    Some(if op == Op::Mul { Done::Mul } else { Done::Alu })
+                                } else if !op.taken(a, b) {
+                                    Some(Done::Branch {
+                                        taken: false,
+                                        misaligned: false,
+                                    })
+                                } else {
+                                    None
                                 }
+                            } else {
+                                None
+                            };
+                            if let Some(done) = straight {
+                                h.instret += 1;
+                                h.pc = pc.wrapping_add(inst.len as u32);
+                                s += inst.len as usize / 2;
+                                core.complete_inline(
+                                    units,
+                                    &mut now,
+                                    inst,
+                                    issue,
+                                    done,
+                                    &mut h.counters,
+                                );
+                                if s >= SLOTS {
+                                    continue 'page;
+                                }
+                                continue;
+                            }
+                            if op.is_branch() {
+                                // Taken.
+                                h.instret += 1;
                                 let t = pc.wrapping_add(inst.imm as u32);
                                 h.pc = t;
                                 s = ((t >> 1) as usize) & (SLOTS - 1);

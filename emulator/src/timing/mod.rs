@@ -190,6 +190,8 @@ pub enum Done {
     Branch { taken: bool, misaligned: bool },
     /// A load or store (timing class Load or Store) of `size` bytes at `addr`.
     Memory { addr: u32, size: u32 },
+    /// An operation of timing class Fpu on FPU instance `unit` (the core's).
+    Fpu { unit: usize },
 }
 
 /// When an instruction issued, for timing traces.
@@ -659,6 +661,12 @@ impl CoreTiming {
                 self.write(d0, ready, Producer::Load);
                 at
             }
+            Done::Fpu { unit } => {
+                let start = units.fpu.request(unit, issue);
+                k.fpu_contention += start - issue;
+                self.write(d0, start + 1 + cl::FPU_LATENCY, Producer::Fpu);
+                start + 1
+            }
         };
         self.prev_dst = inst.regs.dst;
         self.fetched = u32::MAX;
@@ -820,7 +828,7 @@ mod tests {
         let mut rng = crate::test_rng::XorShift::new(0x9e37_79b9_7f4a_7c15u64);
         let mut next = || rng.next();
         // add a0,a1,a2; addi a0,a0,1; mul a3,a0,a1; beq a0,a1,8; lw a4,4(a0); sw a4,8(a1);
-        // flw fa0,0(a0); lh a5,2(a0)
+        // flw fa0,0(a0); lh a5,2(a0); fmul.s fa0,fa1,fa2; fmadd.s fa0,fa1,fa2,fa3
         let words = [
             0x00c5_8533u32,
             0x0015_0513,
@@ -830,6 +838,8 @@ mod tests {
             0x00e5_a423,
             0x0005_2507,
             0x0025_1783,
+            0x10c5_f553,
+            0x68c5_f543,
         ];
         let addrs = [
             0x1000_0000u32,
@@ -855,6 +865,10 @@ mod tests {
                 let a = addrs[next() as usize % addrs.len()];
                 units.access(target(a), a, next() % 6, &mut Counters::default());
             }
+            for _ in 0..next() % 3 {
+                // FPU instance 0 busy at some cycles.
+                units.fpu.request(0, next() % 6);
+            }
             let start = next() % 6;
             let (taken, misaligned) = (next() % 2 == 0, next() % 4 == 0);
             let (addr, size) = (addrs[next() as usize % addrs.len()], 1 << (next() % 3));
@@ -862,6 +876,8 @@ mod tests {
                 Class::Alu => Done::Alu,
                 Class::Mul => Done::Mul,
                 Class::Branch => Done::Branch { taken, misaligned },
+                // (The general accounting below runs as core 0.)
+                Class::Fpu => Done::Fpu { unit: 0 },
                 _ => Done::Memory { addr, size },
             };
             let ex = Executed {
