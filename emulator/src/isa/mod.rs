@@ -119,6 +119,7 @@ pub type OperandFn = fn(u32) -> Option<Ops>;
 /// Timing class of an instruction, used by the timing model and the performance counters.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Class {
+    // Classes that reach no shared resource (the timing model's `shared_class` tests the order).
     /// Single-cycle integer operation.
     Alu,
     /// Integer multiply with a one-cycle result (mul, mac).
@@ -127,12 +128,6 @@ pub enum Class {
     MulH,
     /// Integer divide or remainder: blocking, latency depends on the divisor.
     Div,
-    /// Load into an integer or float register.
-    Load,
-    /// Store from an integer or float register.
-    Store,
-    /// Atomic memory operation (LR/SC/AMO).
-    Amo,
     /// Conditional branch.
     Branch,
     /// `jal`.
@@ -141,16 +136,23 @@ pub enum Class {
     Jalr,
     /// CSR access.
     Csr,
+    /// System instruction (ecall, ebreak, mret, wfi, fence).
+    System,
+    // Classes that reach a shared resource (memory, an FPU instance, the divider).
+    /// Load into an integer or float register.
+    Load,
+    /// Store from an integer or float register.
+    Store,
+    /// Atomic memory operation (LR/SC/AMO).
+    Amo,
+    /// Event-unit wait load (`cv.elw`).
+    EventLoad,
     /// Floating-point operation on a shared FPU instance (add, mul, fma, convert, compare, move).
     Fpu,
     /// fp32 divide or square root on the cluster's shared divide/square-root unit.
     FDivSqrt,
     /// fp16 divide or square root on the shared divide/square-root unit.
     FDivSqrtH,
-    /// System instruction (ecall, ebreak, mret, wfi, fence).
-    System,
-    /// Event-unit wait load (`cv.elw`).
-    EventLoad,
 }
 
 /// One row of the encoding table.

@@ -718,21 +718,11 @@ impl CoreTiming {
 }
 
 /// Does an instruction of this class request a shared unit (memory, an FPU instance, the divider)?
-/// (System instructions, `ecall`, `mret`, `wfi` and the like, reach none.)
+/// (System instructions, `ecall`, `mret`, `wfi` and the like, reach none.) The classes that do
+/// come last in [`Class`], so this is one comparison.
 #[inline(always)]
 fn shared_class(class: Class) -> bool {
-    !matches!(
-        class,
-        Class::Alu
-            | Class::Mul
-            | Class::MulH
-            | Class::Div
-            | Class::Branch
-            | Class::Jal
-            | Class::Jalr
-            | Class::Csr
-            | Class::System
-    )
+    class as u8 >= Class::Load as u8
 }
 
 /// The cycle a core's clock is set to while it has accesses left for later: past every bound of
@@ -823,6 +813,17 @@ mod tests {
     /// For every kind of instruction the fast loop runs in line, [`CoreTiming::complete_inline`]
     /// leaves the core (clock, scoreboard, counters) and the shared units exactly as
     /// [`CoreTiming::complete`] does, from random scoreboard states.
+    #[test]
+    fn the_shared_classes_are_those_that_reach_a_shared_unit() {
+        use Class::*;
+        for c in [Alu, Mul, MulH, Div, Branch, Jal, Jalr, Csr, System] {
+            assert!(!shared_class(c), "{c:?}");
+        }
+        for c in [Load, Store, Amo, EventLoad, Fpu, FDivSqrt, FDivSqrtH] {
+            assert!(shared_class(c), "{c:?}");
+        }
+    }
+
     #[test]
     fn in_line_completion_agrees_with_the_general_one() {
         let mut rng = crate::test_rng::XorShift::new(0x9e37_79b9_7f4a_7c15u64);
