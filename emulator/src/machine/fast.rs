@@ -7,7 +7,7 @@ use crate::decode_cache::{DecodeCache, SLOTS};
 use crate::isa::{fpu, inline::Op, Class, Inst, Next};
 use crate::memory::Bus;
 use crate::scheduler;
-use crate::timing::{ClusterTiming, Done, Executed};
+use crate::timing::{ClusterTiming, CoreTiming, Done, Executed};
 use cost_models::cluster::FPU_INSTANCES;
 
 /// Cycles a core may run past the next core's clock on instructions that touch no shared
@@ -79,8 +79,11 @@ impl Machine {
                 let cursor = &mut self.cursor[..n];
                 let asleep = &self.asleep[..n];
                 let rr = &mut self.rr;
-                // Only `attend` sets it, and that leaves this loop.
-                let rescan = self.rescan;
+                // Work for the general loop (a rescan of the cores, DMA transfers in flight) makes
+                // every turn return to it. Neither changes within this loop: only `attend` sets
+                // `rescan`, and only a store to the DMA's registers queues a transfer, which
+                // raises the bus's attention and leaves the loop.
+                let general = self.rescan || bus.dma.active();
                 let max_cycles = self.max_cycles;
                 let ClusterTiming {
                     clock,
@@ -94,6 +97,9 @@ impl Machine {
                 let cores = &mut cores[..n];
                 // The scheduler's keys; within this loop only the running core's changes.
                 let mut keys = scheduler::Doubled::new(clock, parked, asleep);
+                // Whether a core may have an access left for later (rare: misaligned accesses
+                // and atomics); only a turn of this loop can leave one.
+                let mut pending = cores.iter().any(CoreTiming::has_pending);
                 // One turn per iteration: switching cores stays inside this loop.
                 'turn: loop {
                     let h = &mut harts[c];
@@ -363,6 +369,7 @@ impl Machine {
                         // The last instruction left an access for later (its clock was set past
                         // every bound, so that nothing ran after it): the core waits for its turn
                         // at the access's cycle.
+                        pending = true;
                         now = core.pending_at();
                         key = now;
                     }
@@ -374,13 +381,13 @@ impl Machine {
                         break exit;
                     }
                     // Switch to the next core here unless the general loop has work to do.
-                    if bus.dma.active() || rescan {
+                    if general {
                         break exit;
                     }
                     let Some(ch) = keys.pick(*rr) else {
                         break exit;
                     };
-                    if ch.clock > max_cycles || cores[ch.core].has_pending() {
+                    if ch.clock > max_cycles || pending && cores[ch.core].has_pending() {
                         // (A core with an access left for later resumes through the entry.)
                         break exit;
                     }
