@@ -50,7 +50,8 @@ const QUANTUM: u64 = 16;
 pub struct Config {
     /// Cores in the cluster (1..=9).
     pub cores: u32,
-    /// Stop a run whose cycle count exceeds this.
+    /// Stop a run whose cycle count exceeds this (at most [`MAX_CYCLES`]; a larger value acts as
+    /// that one, which no run reaches).
     pub max_cycles: u64,
     /// Size of the RAM at 0x80000000 for RISC-V test programs (0 = none; at most
     /// `TEST_RAM_MAX`, 2 GiB, or [`Machine::new`] refuses it).
@@ -58,6 +59,11 @@ pub struct Config {
     /// Run the cycle-approximate timing model (false: functional only).
     pub timing: bool,
 }
+
+/// The largest cycle limit (2^61: about 700 years of emulated time at 100 million cycles per host
+/// second). Cycle counts stay far from `u64::MAX`, so the scheduler's bounds need no saturating
+/// arithmetic.
+pub const MAX_CYCLES: u64 = 1 << 61;
 
 impl Default for Config {
     fn default() -> Self {
@@ -120,7 +126,7 @@ impl Machine {
             asleep: vec![false; cores as usize],
             timing: config.timing.then(|| ClusterTiming::new(cores as usize)),
             profile: Profile::default(),
-            max_cycles: config.max_cycles,
+            max_cycles: config.max_cycles.min(MAX_CYCLES),
             rr: 0,
             dma_turn: false,
             rescan: false,

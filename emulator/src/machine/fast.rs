@@ -109,10 +109,11 @@ impl Machine {
                     bus.core = c as u32;
                     // The core won the pick at its key: a request at that cycle goes first, any
                     // later one is tested against the limit. Later instructions of the turn
-                    // request later than the key, so one bound serves the whole turn.
-                    let won = now.max(parked[c]).saturating_add(1);
+                    // request later than the key, so one bound serves the whole turn. (`limit`
+                    // is at most `MAX_CYCLES + 1`, clocks and keys far below `u64::MAX`.)
+                    let won = now.max(parked[c]) + 1;
                     let lim = limit.max(won);
-                    let lim_ahead = limit.saturating_add(RUN_AHEAD).max(won);
+                    let lim_ahead = (limit + RUN_AHEAD).max(won);
                     let mut pos = cursor[c].at(h.pc);
                     // The instruction the core stopped before was issued then (and only its shared
                     // request waited for this turn): not again.
@@ -393,7 +394,7 @@ impl Machine {
                     }
                     *rr = if ch.core + 1 == n { 0 } else { ch.core + 1 };
                     c = ch.core;
-                    limit = ch.second.min(max_cycles.saturating_add(1));
+                    limit = ch.second.min(max_cycles + 1);
                     continue 'turn;
                 }
             };
