@@ -4,10 +4,11 @@
 
 use super::{Machine, Step};
 use crate::decode_cache::{DecodeCache, SLOTS};
+use crate::hart::Hart;
 use crate::isa::{fpu, inline::Op, Class, Inst, Next};
 use crate::memory::Bus;
 use crate::scheduler;
-use crate::timing::{ClusterTiming, CoreTiming, Done, Executed};
+use crate::timing::{ClusterTiming, CoreTiming, Done, Executed, Units};
 use cost_models::cluster::FPU_INSTANCES;
 
 /// Cycles a core may run past the next core's clock on instructions that touch no shared
@@ -291,78 +292,13 @@ impl Machine {
                                 // Fetched (through the same gate), executed by the general step.
                                 break 'page Exit::Slow;
                             }
-                            h.cycle = now;
-                            bus.now = now;
-                            let divisor = if inst.class == Class::Div {
-                                h.x(inst.rs2)
-                            } else {
-                                0
-                            };
-                            let next = (inst.exec)(h, inst, bus);
-                            if let Next::Seq | Next::Sleep = next {
-                                // Straight on: the common case, accounted with `taken` known.
-                                h.instret += 1;
-                                h.pc = pc.wrapping_add(inst.len as u32);
-                                s += inst.len as usize / 2;
-                                let ex = Executed {
-                                    pc,
-                                    retired: true,
-                                    taken: false,
-                                    misaligned_target: false,
-                                    access: None,
-                                    divisor,
-                                };
-                                core.complete(
-                                    units,
-                                    &mut now,
-                                    c,
-                                    inst,
-                                    &ex,
-                                    issue,
-                                    || bus.last_access,
-                                    &mut h.counters,
-                                );
-                                if bus.attention() {
-                                    break 'page Exit::Attend(inst.regs.dst[0]);
-                                }
-                                if s >= SLOTS {
-                                    continue 'page;
-                                }
-                                continue;
-                            }
-                            let Next::Jump(t) = next else {
-                                // A trap: undo nothing, the general path's handler takes it.
-                                h.pc = pc;
-                                break 'page Exit::Slow;
-                            };
-                            h.instret += 1;
-                            h.pc = t;
-                            s = ((t >> 1) as usize) & (SLOTS - 1);
-                            // Where the next instruction is on this page, if it is.
-                            let here = DecodeCache::same_page(pc, p, t).is_some();
-                            let ex = Executed {
-                                pc,
-                                retired: true,
-                                taken: true,
-                                misaligned_target: misaligned_target(page, here, s, t, bus),
-                                access: None,
-                                divisor,
-                            };
-                            core.complete(
-                                units,
-                                &mut now,
-                                c,
-                                inst,
-                                &ex,
-                                issue,
-                                || bus.last_access,
-                                &mut h.counters,
-                            );
-                            if bus.attention() {
-                                break 'page Exit::Attend(inst.regs.dst[0]);
-                            }
-                            if !here {
-                                continue 'page;
+                            match general_step(
+                                h, core, units, bus, page, p, inst, pc, issue, c, &mut now, &mut s,
+                            ) {
+                                Flow::Next => {}
+                                Flow::Page => continue 'page,
+                                Flow::Slow => break 'page Exit::Slow,
+                                Flow::Attend(d) => break 'page Exit::Attend(d),
                             }
                         }
                     };
@@ -424,4 +360,88 @@ impl Machine {
             }
         }
     }
+}
+
+/// Where the fast loop goes after [`general_step`].
+enum Flow {
+    /// The next instruction on this page.
+    Next,
+    /// A page lookup (control left the page).
+    Page,
+    /// The general step runs the instruction (a trap).
+    Slow,
+    /// The bus needs attention; the instruction wrote this register.
+    Attend(u8),
+}
+
+/// An instruction the fast loop does not run in line (core `c`, hart `h`), issued at `issue`
+/// from clock `*now`: its exec function and the general accounting, out of the loop's code so
+/// that the in-line instructions keep their registers. `*s` becomes the next slot on `page`.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn general_step(
+    h: &mut Hart,
+    core: &mut CoreTiming,
+    units: &mut Units,
+    bus: &mut Bus,
+    page: &[Inst; SLOTS],
+    p: usize,
+    inst: &Inst,
+    pc: u32,
+    issue: u64,
+    c: usize,
+    now: &mut u64,
+    s: &mut usize,
+) -> Flow {
+    h.cycle = *now;
+    bus.now = *now;
+    let divisor = if inst.class == Class::Div {
+        h.x(inst.rs2)
+    } else {
+        0
+    };
+    let (taken, misaligned, flow) = match (inst.exec)(h, inst, bus) {
+        Next::Seq | Next::Sleep => {
+            h.pc = pc.wrapping_add(inst.len as u32);
+            *s += inst.len as usize / 2;
+            let flow = if *s >= SLOTS { Flow::Page } else { Flow::Next };
+            (false, false, flow)
+        }
+        Next::Jump(t) => {
+            h.pc = t;
+            *s = ((t >> 1) as usize) & (SLOTS - 1);
+            // Where the next instruction is on this page, if it is.
+            let here = DecodeCache::same_page(pc, p, t).is_some();
+            let flow = if here { Flow::Next } else { Flow::Page };
+            (true, misaligned_target(page, here, *s, t, bus), flow)
+        }
+        Next::Trap(_) => {
+            // Undo nothing: the general path's handler takes it.
+            h.pc = pc;
+            return Flow::Slow;
+        }
+    };
+    h.instret += 1;
+    let ex = Executed {
+        pc,
+        retired: true,
+        taken,
+        misaligned_target: misaligned,
+        access: None,
+        divisor,
+    };
+    core.complete(
+        units,
+        now,
+        c,
+        inst,
+        &ex,
+        issue,
+        || bus.last_access,
+        &mut h.counters,
+    );
+    if bus.attention() {
+        return Flow::Attend(inst.regs.dst[0]);
+    }
+    flow
 }
