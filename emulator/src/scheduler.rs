@@ -109,8 +109,9 @@ impl Doubled {
     /// Core `c`'s key is now `key`.
     #[inline(always)]
     pub fn set(&mut self, c: usize, key: u64) {
-        self.keys[c] = key;
-        self.keys[c + self.n] = key;
+        // (Indices below `2 * MAX_CORES` for `c < n <= MAX_CORES`: the masks only drop the tests.)
+        self.keys[c % (2 * MAX_CORES)] = key;
+        self.keys[(c + self.n) % (2 * MAX_CORES)] = key;
     }
 
     /// The same choice as [`pick_keys`]. Between two picks only the core chosen by the first may
