@@ -8,7 +8,7 @@
 mod common;
 use common::{assemble, assemble_linked};
 use cost_models::cluster as cl;
-use emulator::{Config, Machine, Outcome, Program};
+use emulator::{Config, Machine, Outcome, Program, Tracer};
 
 /// Every core: set up barrier 0 for the first `team` cores, run `setup`, then region 1 around
 /// `body`, then meet at barrier 0; core 0 ends the run.
@@ -569,4 +569,78 @@ fn cores_woken_by_a_barrier_compete_from_their_wake_time() {
     for &c in &cycles {
         assert!((400..=400 + 12).contains(&c), "region cycles: {cycles:?}");
     }
+}
+
+/// A timing trace makes the same turns as a plain run, so it shows the run's own cycles (the
+/// rotation that breaks ties follows the turns). On 9 cores (3 of them on FPU instance 0) racing
+/// on a TCDM word, with atomics, misaligned loads, console output, and one core ending the run
+/// while the others still work, every core's counters, the regions and the console are the same
+/// with and without the trace. (A known gap: after a barrier wait load that put the core to sleep,
+/// the traced path issues the next instruction one cycle later than the plain run; seen on
+/// `dma_program(2048, true)` with 8 cores.)
+#[test]
+fn a_timing_trace_shows_the_runs_own_cycles() {
+    let src = "RVTEST_CODE_BEGIN
+    csrr s1, mhartid
+    andi s1, s1, 0x1f
+    li t0, 0x3f800000
+    fmv.w.x fa1, t0
+    fmv.w.x fa2, t0
+    li s2, 0x10000000
+    li s3, 0x102000f0
+    li s4, 0x102000f8
+    li s5, 1
+    sw s5, 0(s4)
+    li t1, 24
+1:  fadd.s fa0, fa1, fa2
+    fmul.s fa1, fa0, fa2
+    lw t2, 0(s2)
+    add t2, t2, s1
+    sw t2, 0(s2)
+    addi t3, s2, 4
+    amoadd.w t3, s1, (t3)
+    lw t4, 10(s2)
+    addi t5, s1, 0x41
+    sw t5, 0(s3)
+    addi t1, t1, -1
+    bnez t1, 1b
+    sw s5, 4(s4)
+    bnez s1, 2f
+    li t6, 0x10200000
+    sw zero, 0(t6)
+2:  li t1, 200
+3:  fadd.s fa0, fa0, fa1
+    addi t1, t1, -1
+    bnez t1, 3b
+4:  j 4b
+RVTEST_CODE_END
+RVTEST_DATA_BEGIN
+";
+    let both = |name: &str, src: &str, cores: u32| {
+        let p = Program::parse(&std::fs::read(assemble(name, src, ATTRS)).unwrap()).unwrap();
+        let config = Config {
+            cores,
+            ..Config::default()
+        };
+        let plain = Machine::new(&p, &config).unwrap().run(None);
+        let mut lines = Vec::new();
+        let traced = {
+            let mut tracer = Tracer::new(&mut lines, false, true);
+            Machine::new(&p, &config).unwrap().run(Some(&mut tracer))
+        };
+        assert!(plain.exit.success(), "{name}: {}", plain.exit);
+        assert!(
+            lines.len() > 10_000,
+            "{name}: the trace has the instructions"
+        );
+        assert_eq!(plain.late_requests, 0, "{name}");
+        assert_eq!(plain.cores, traced.cores, "{name}");
+        assert_eq!(plain.regions, traced.regions, "{name}");
+        assert_eq!(plain.console, traced.console, "{name}");
+        assert_eq!(plain.exit, traced.exit, "{name}");
+        plain
+    };
+    let o = both("trace_same", src, 9);
+    assert!(o.cores.iter().any(|c| c.counters.fpu_contention > 0));
+    assert!(o.cores.iter().any(|c| c.counters.tcdm_contention > 0));
 }

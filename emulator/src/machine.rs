@@ -378,16 +378,28 @@ impl Machine {
                 }
                 continue;
             }
-            // The same rule as the fast loop: an instruction whose first shared request comes
-            // at or after `second` waits, except one at the cycle the core won the pick.
+            // The same turn as the fast loop's, so that a timing trace makes the same picks, and
+            // the rotation that breaks ties (it follows the picks) the same order: an instruction
+            // whose first shared request comes at or after `limit` waits, except one at the cycle
+            // the core won the pick; the others run on for a bounded stretch; an access left for
+            // later is made first and waits for its turn; after a system instruction the core
+            // yields once it has reached `limit`.
             let won = {
                 let t = self.timing.as_ref().expect("timing mode");
-                t.clock[c].max(t.key[c]).saturating_add(1)
+                t.clock[c].max(t.key[c]) + 1
             };
+            let lim_ahead = (limit + fast::RUN_AHEAD).max(won);
             loop {
-                if self.gate(c, second.max(won)) {
+                if self.finish_access(c, limit)
+                    || self.core_time(c) >= lim_ahead
+                    || self.gate(c, limit.max(won))
+                {
                     break;
                 }
+                let system = self
+                    .cache
+                    .get(self.harts[c].pc, &mut self.bus)
+                    .is_ok_and(|i| i.class == Class::System);
                 let step = self.step_timed(c, trace);
                 match step {
                     Step::Ran => {}
@@ -402,8 +414,13 @@ impl Machine {
                     return Exit::MaxCycles(self.max_cycles);
                 }
                 // Cores woken (or DMA work queued) by this core may run before its next
-                // instruction: the limit `second` is stale then.
-                if t >= second || std::mem::take(&mut self.rescan) {
+                // instruction: the limit `second` is stale then. An access left for later waits
+                // for the core's turn at its cycle.
+                let pending = self
+                    .timing
+                    .as_ref()
+                    .is_some_and(|t| t.cores[c].has_pending());
+                if std::mem::take(&mut self.rescan) || pending || system && t >= limit {
                     break;
                 }
             }

@@ -13,7 +13,7 @@ use cost_models::cluster::FPU_INSTANCES;
 
 /// Cycles a core may run past the next core's clock on instructions that touch no shared
 /// resource (its private timing is unaffected; the bound keeps a spinning core from running away).
-const RUN_AHEAD: u64 = 256;
+pub(super) const RUN_AHEAD: u64 = 256;
 
 /// Where a core's next instruction is in the decode cache: its pc (high 32 bits), page (21 bits)
 /// and slot (11 bits) in one word.
