@@ -575,9 +575,8 @@ fn cores_woken_by_a_barrier_compete_from_their_wake_time() {
 /// rotation that breaks ties follows the turns). On 9 cores (3 of them on FPU instance 0) racing
 /// on a TCDM word, with atomics, misaligned loads, console output, and one core ending the run
 /// while the others still work, every core's counters, the regions and the console are the same
-/// with and without the trace. (A known gap: after a barrier wait load that put the core to sleep,
-/// the traced path issues the next instruction one cycle later than the plain run; seen on
-/// `dma_program(2048, true)` with 8 cores.)
+/// with and without the trace; so they are on 8 cores loading from the banks a DMA transfer writes
+/// and meeting at a barrier.
 #[test]
 fn a_timing_trace_shows_the_runs_own_cycles() {
     let src = "RVTEST_CODE_BEGIN
@@ -643,4 +642,7 @@ RVTEST_DATA_BEGIN
     let o = both("trace_same", src, 9);
     assert!(o.cores.iter().any(|c| c.counters.fpu_contention > 0));
     assert!(o.cores.iter().any(|c| c.counters.tcdm_contention > 0));
+    // DMA beats competing with the cores' loads for the banks, and the last core at the barrier
+    // woken by its own arrival.
+    both("trace_same_dma", &dma_program(2048, true), 8);
 }

@@ -567,6 +567,7 @@ impl Machine {
         self.bus.core = c as u32;
         self.bus.now = now;
         let before = trace.as_ref().map(|_| h.clone());
+        let sleep = h.counters.sleep;
         let mut ex = Executed {
             pc: h.pc,
             ..Executed::default()
@@ -574,6 +575,14 @@ impl Machine {
         let step = self.step(c, Some(&mut ex));
         let timing = self.timing.as_mut().expect("timing mode");
         let h = &mut self.harts[c];
+        // The core's own wake-up, if its step already set it (the last arrival at a barrier it
+        // waits on): it comes after the instruction, which is accounted from where it issued, as
+        // in the fast loop.
+        let woke = timing.clock[c];
+        if woke != now {
+            timing.clock[c] = now;
+            h.counters.sleep = sleep;
+        }
         let issued = match self.cache.get(ex.pc, &mut self.bus) {
             Ok(inst) if ex.retired => {
                 if ex.taken {
@@ -588,6 +597,9 @@ impl Machine {
                 false
             }
         };
+        if woke != now {
+            timing.sleep_until(c, woke, &mut h.counters);
+        }
         h.cycle = timing.clock[c];
         if let (Some(t), Some(b)) = (trace.as_mut(), before) {
             let mut last = timing.last;
