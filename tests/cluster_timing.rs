@@ -575,8 +575,9 @@ fn cores_woken_by_a_barrier_compete_from_their_wake_time() {
 /// rotation that breaks ties follows the turns). On 9 cores (3 of them on FPU instance 0) racing
 /// on a TCDM word, with atomics, misaligned loads, console output, and one core ending the run
 /// while the others still work, every core's counters, the regions and the console are the same
-/// with and without the trace; so they are on 8 cores loading from the banks a DMA transfer writes
-/// and meeting at a barrier.
+/// with and without the trace, with the code in the test RAM and in L2 (through the instruction
+/// cache); so they are on 8 cores loading from the banks a DMA transfer writes and meeting at a
+/// barrier.
 #[test]
 fn a_timing_trace_shows_the_runs_own_cycles() {
     let src = "RVTEST_CODE_BEGIN
@@ -615,8 +616,8 @@ fn a_timing_trace_shows_the_runs_own_cycles() {
 RVTEST_CODE_END
 RVTEST_DATA_BEGIN
 ";
-    let both = |name: &str, src: &str, cores: u32| {
-        let p = Program::parse(&std::fs::read(assemble(name, src, ATTRS)).unwrap()).unwrap();
+    let both = |name: &str, elf: std::path::PathBuf, cores: u32| {
+        let p = Program::parse(&std::fs::read(elf).unwrap()).unwrap();
         let config = Config {
             cores,
             ..Config::default()
@@ -639,10 +640,15 @@ RVTEST_DATA_BEGIN
         assert_eq!(plain.exit, traced.exit, "{name}");
         plain
     };
-    let o = both("trace_same", src, 9);
+    let o = both("trace_same", assemble("trace_same", src, ATTRS), 9);
     assert!(o.cores.iter().any(|c| c.counters.fpu_contention > 0));
     assert!(o.cores.iter().any(|c| c.counters.tcdm_contention > 0));
+    // The same code in L2, fetched through the shared instruction cache.
+    let l2 = assemble_linked("trace_same_l2", src, ATTRS, "link_l2.ld");
+    let o = both("trace_same_l2", l2, 9);
+    assert!(o.cores.iter().any(|c| c.counters.icache_misses > 0));
     // DMA beats competing with the cores' loads for the banks, and the last core at the barrier
     // woken by its own arrival.
-    both("trace_same_dma", &dma_program(2048, true), 8);
+    let dma = assemble("trace_same_dma", &dma_program(2048, true), ATTRS);
+    both("trace_same_dma", dma, 8);
 }
