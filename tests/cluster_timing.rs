@@ -576,8 +576,8 @@ fn cores_woken_by_a_barrier_compete_from_their_wake_time() {
 /// on a TCDM word, with atomics, misaligned loads, console output, and one core ending the run
 /// while the others still work, every core's counters, the regions and the console are the same
 /// with and without the trace, with the code in the test RAM and in L2 (through the instruction
-/// cache); so they are on 8 cores loading from the banks a DMA transfer writes and meeting at a
-/// barrier.
+/// cache), and when the cycle limit stops the run; so they are on 8 cores loading from the banks
+/// a DMA transfer writes and meeting at a barrier.
 #[test]
 fn a_timing_trace_shows_the_runs_own_cycles() {
     let src = "RVTEST_CODE_BEGIN
@@ -616,10 +616,11 @@ fn a_timing_trace_shows_the_runs_own_cycles() {
 RVTEST_CODE_END
 RVTEST_DATA_BEGIN
 ";
-    let both = |name: &str, elf: std::path::PathBuf, cores: u32| {
+    let both_until = |name: &str, elf: &std::path::Path, cores: u32, max_cycles: u64| {
         let p = Program::parse(&std::fs::read(elf).unwrap()).unwrap();
         let config = Config {
             cores,
+            max_cycles,
             ..Config::default()
         };
         let plain = Machine::new(&p, &config).unwrap().run(None);
@@ -628,9 +629,8 @@ RVTEST_DATA_BEGIN
             let mut tracer = Tracer::new(&mut lines, false, true);
             Machine::new(&p, &config).unwrap().run(Some(&mut tracer))
         };
-        assert!(plain.exit.success(), "{name}: {}", plain.exit);
         assert!(
-            lines.len() > 10_000,
+            lines.len() > 1_000,
             "{name}: the trace has the instructions"
         );
         assert_eq!(plain.late_requests, 0, "{name}");
@@ -640,15 +640,24 @@ RVTEST_DATA_BEGIN
         assert_eq!(plain.exit, traced.exit, "{name}");
         plain
     };
-    let o = both("trace_same", assemble("trace_same", src, ATTRS), 9);
+    let both = |name: &str, elf: &std::path::Path, cores: u32| {
+        let o = both_until(name, elf, cores, Config::default().max_cycles);
+        assert!(o.exit.success(), "{name}: {}", o.exit);
+        o
+    };
+    let elf = assemble("trace_same", src, ATTRS);
+    let o = both("trace_same", &elf, 9);
     assert!(o.cores.iter().any(|c| c.counters.fpu_contention > 0));
     assert!(o.cores.iter().any(|c| c.counters.tcdm_contention > 0));
+    // Stopped by the cycle limit: at the same point.
+    let o = both_until("trace_same_limit", &elf, 9, 300);
+    assert_eq!(o.exit, emulator::Exit::MaxCycles(300));
     // The same code in L2, fetched through the shared instruction cache.
     let l2 = assemble_linked("trace_same_l2", src, ATTRS, "link_l2.ld");
-    let o = both("trace_same_l2", l2, 9);
+    let o = both("trace_same_l2", &l2, 9);
     assert!(o.cores.iter().any(|c| c.counters.icache_misses > 0));
     // DMA beats competing with the cores' loads for the banks, and the last core at the barrier
     // woken by its own arrival.
     let dma = assemble("trace_same_dma", &dma_program(2048, true), ATTRS);
-    both("trace_same_dma", dma, 8);
+    both("trace_same_dma", &dma, 8);
 }

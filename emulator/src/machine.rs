@@ -50,8 +50,8 @@ const QUANTUM: u64 = 16;
 pub struct Config {
     /// Cores in the cluster (1..=9).
     pub cores: u32,
-    /// Stop a run whose cycle count exceeds this (at most [`MAX_CYCLES`]; a larger value acts as
-    /// that one, which no run reaches).
+    /// Stop the run once every awake core's clock exceeds this (at most [`MAX_CYCLES`]; a larger
+    /// value acts as that one, which no run reaches).
     pub max_cycles: u64,
     /// Size of the RAM at 0x80000000 for RISC-V test programs (0 = none; at most
     /// `TEST_RAM_MAX`, 2 GiB, or [`Machine::new`] refuses it).
@@ -356,9 +356,14 @@ impl Machine {
                 }
                 second = second.min(tb);
             }
-            let Some((_, _, c)) = best else {
+            let Some((earliest, _, c)) = best else {
                 return self.deadlock();
             };
+            if earliest > self.max_cycles {
+                // Every awake core is past the limit (a plain run and a traced one stop at the
+                // same point: the fast loop does not switch to a core past it either).
+                return Exit::MaxCycles(self.max_cycles);
+            }
             self.rr = if c + 1 == n { 0 } else { c + 1 };
             let limit = second.min(self.max_cycles.saturating_add(1));
             if trace.is_none() {
@@ -373,9 +378,6 @@ impl Machine {
                     Step::Stopped(e) => return e,
                 }
                 self.rescan = false;
-                if self.core_time(c) > self.max_cycles {
-                    return Exit::MaxCycles(self.max_cycles);
-                }
                 continue;
             }
             // The same turn as the fast loop's, so that a timing trace makes the same picks, and
@@ -410,9 +412,6 @@ impl Machine {
                     Step::Stopped(e) => return e,
                 }
                 let t = self.core_time(c);
-                if t > self.max_cycles {
-                    return Exit::MaxCycles(self.max_cycles);
-                }
                 // Cores woken (or DMA work queued) by this core may run before its next
                 // instruction: the limit `second` is stale then. An access left for later waits
                 // for the core's turn at its cycle.
