@@ -122,6 +122,12 @@ impl Doubled {
     /// and when another core stays at that key, `second` is the same key: no pass over the keys is
     /// needed, only a search from `rr` for the first core at that key. Cores in lockstep on SPMD
     /// code take this path on most switches.
+    ///
+    /// When the choice is the last core at that key, the same search finds it, and `second` is
+    /// the lowest key of the other cores: one pass without the rotation. The search is a branch
+    /// that the host predicts, so the next turn starts before the keys are compared; the pass over
+    /// all the keys in rotation is a chain of conditional moves that the next turn waits for. (On
+    /// the 9-core speed benchmark every switch takes one of the two shortcuts.)
     #[inline(always)]
     pub fn pick(&mut self, rr: usize) -> Option<Choice> {
         let n = self.n;
@@ -132,20 +138,41 @@ impl Doubled {
             let ran = self.keys[rr + n - 1];
             if ran >= m {
                 let ties = self.ties - 1 + (ran == m) as u32;
+                // The first core in rotating order at `m`: one of the cores other than the one
+                // that ran is (`self.ties` of them), so the search stops before it.
+                let mut i = rr;
+                while self.keys[i] != m {
+                    i += 1;
+                }
+                let core = if i >= n { i - n } else { i };
                 if ties > 0 {
-                    // The first core in rotating order at `m`: one of the cores other than the
-                    // one that ran is (`self.ties` of them), so the search stops before it.
-                    let mut i = rr;
-                    while self.keys[i] != m {
-                        i += 1;
-                    }
                     self.ties = ties;
                     return Some(Choice {
-                        core: if i >= n { i - n } else { i },
+                        core,
                         clock: m,
                         second: m,
                     });
                 }
+                // The last core at `m` (every other key is later): `second` is the lowest key
+                // of the others, which follow it in the doubled keys.
+                let (second, eq) = match n {
+                    9 => self.lowest::<8>(core + 1),
+                    8 => self.lowest::<7>(core + 1),
+                    _ => {
+                        let w = &self.keys[core + 1..core + n];
+                        let lo = w.iter().copied().min().unwrap_or(u64::MAX);
+                        (lo, w.iter().filter(|&&k| k == lo).count() as u32)
+                    }
+                };
+                self.ties = 0;
+                if second != u64::MAX {
+                    (self.second, self.ties) = (second, eq);
+                }
+                return Some(Choice {
+                    core,
+                    clock: m,
+                    second,
+                });
             }
         }
         let ch = match n {
@@ -168,6 +195,14 @@ impl Doubled {
             }
         }
         ch
+    }
+
+    /// The lowest of the `N` keys from `at`, and how many have it (unrolled).
+    #[inline(always)]
+    fn lowest<const N: usize>(&self, at: usize) -> (u64, u32) {
+        let w: &[u64; N] = self.keys[at..at + N].try_into().expect("N keys");
+        let lo = w.iter().copied().fold(u64::MAX, u64::min);
+        (lo, w.iter().map(|&k| (k == lo) as u32).sum())
     }
 
     /// How many of the `N` keys equal `v` (unrolled).
