@@ -206,10 +206,30 @@ impl Machine {
                                 }
                                 continue;
                             }
-                            // In line (see `isa::inline`): what an instruction that goes straight
-                            // on did; a taken branch goes on below, anything else (and a float
+                            // In line (see `isa::inline`): an instruction that goes straight on
+                            // is accounted in its own arm (what it did is known there, no second
+                            // dispatch); a taken branch goes on below, anything else (and a float
                             // operation the fast path cannot prove) takes the general path.
-                            let straight = if op.is_float() {
+                            macro_rules! straight_on {
+                                ($done:expr) => {{
+                                    h.instret += 1;
+                                    h.pc = pc.wrapping_add(inst.len as u32);
+                                    s += inst.len as usize / 2;
+                                    core.complete_inline(
+                                        units,
+                                        &mut now,
+                                        inst,
+                                        issue,
+                                        $done,
+                                        &mut h.counters,
+                                    );
+                                    if s >= SLOTS {
+                                        continue 'page;
+                                    }
+                                    continue;
+                                }};
+                            }
+                            if op.is_float() {
                                 let r = if h.fp_enabled()
                                     && h.rounding_mode(inst.rm) == Some(fpu::rm::RNE)
                                 {
@@ -217,13 +237,13 @@ impl Machine {
                                 } else {
                                     None
                                 };
-                                r.map(|r| {
+                                if let Some(r) = r {
                                     h.set_f32(inst.rd, r.bits);
                                     h.raise_fflags(r.flags);
-                                    Done::Fpu {
+                                    straight_on!(Done::Fpu {
                                         unit: c % FPU_INSTANCES as usize,
-                                    }
-                                })
+                                    });
+                                }
                             } else if op != Op::None {
                                 // No call, no bus, no trap.
                                 let a = h.x(inst.rs1);
@@ -234,34 +254,16 @@ impl Machine {
                                 };
                                 if !op.is_branch() {
                                     h.set_x(inst.rd, op.value(a, b));
-                                    Some(if op == Op::Mul { Done::Mul } else { Done::Alu })
+                                    if op == Op::Mul {
+                                        straight_on!(Done::Mul);
+                                    }
+                                    straight_on!(Done::Alu);
                                 } else if !op.taken(a, b) {
-                                    Some(Done::Branch {
+                                    straight_on!(Done::Branch {
                                         taken: false,
                                         misaligned: false,
-                                    })
-                                } else {
-                                    None
+                                    });
                                 }
-                            } else {
-                                None
-                            };
-                            if let Some(done) = straight {
-                                h.instret += 1;
-                                h.pc = pc.wrapping_add(inst.len as u32);
-                                s += inst.len as usize / 2;
-                                core.complete_inline(
-                                    units,
-                                    &mut now,
-                                    inst,
-                                    issue,
-                                    done,
-                                    &mut h.counters,
-                                );
-                                if s >= SLOTS {
-                                    continue 'page;
-                                }
-                                continue;
                             }
                             if op.is_branch() {
                                 // Taken.
