@@ -157,59 +157,10 @@ impl Machine {
                                 }
                             };
                             let op = inst.fast;
-                            if op.is_memory() {
-                                // A load or store in line (see `isa::inline`); a fault goes to
-                                // the general step, which takes the trap.
-                                if op.float_data() && !h.fp_enabled() {
-                                    // `flw`/`fsw` with `mstatus.FS` Off: its exec traps.
-                                    break 'page Exit::Slow;
-                                }
-                                let addr = h.x(inst.rs1).wrapping_add(inst.imm as u32);
-                                let size = op.size();
-                                bus.now = now;
-                                if op.is_load() {
-                                    let Ok(v) = bus.load(addr, size) else {
-                                        break 'page Exit::Slow;
-                                    };
-                                    if op.float_data() {
-                                        h.set_f32(inst.rd, v);
-                                    } else {
-                                        h.set_x(inst.rd, op.loaded(v));
-                                    }
-                                } else {
-                                    let v = if op.float_data() {
-                                        h.f32(inst.rs2)
-                                    } else {
-                                        h.x(inst.rs2)
-                                    };
-                                    if bus.store(addr, size, v).is_err() {
-                                        break 'page Exit::Slow;
-                                    }
-                                }
-                                h.instret += 1;
-                                h.pc = pc.wrapping_add(inst.len as u32);
-                                s += inst.len as usize / 2;
-                                let done = Done::Memory { addr, size };
-                                core.complete_inline(
-                                    units,
-                                    &mut now,
-                                    inst,
-                                    issue,
-                                    done,
-                                    &mut h.counters,
-                                );
-                                if bus.attention() {
-                                    break 'page Exit::Attend(inst.regs.dst[0]);
-                                }
-                                if s >= SLOTS {
-                                    continue 'page;
-                                }
-                                continue;
-                            }
-                            // In line (see `isa::inline`): an instruction that goes straight on
-                            // is accounted in its own arm (what it did is known there, no second
-                            // dispatch); a taken branch goes on below, anything else (and a float
-                            // operation the fast path cannot prove) takes the general path.
+                            // In line (see `isa::inline`), one jump on the op: an instruction that
+                            // goes straight on is accounted in its own arm (what it did is known
+                            // there); a taken branch goes on below the match, anything else (and a
+                            // float operation the fast path cannot prove) takes the general path.
                             macro_rules! straight_on {
                                 ($done:expr) => {{
                                     h.instret += 1;
@@ -229,41 +180,140 @@ impl Machine {
                                     continue;
                                 }};
                             }
-                            if op.is_float() {
-                                let r = if h.fp_enabled()
-                                    && h.rounding_mode(inst.rm) == Some(fpu::rm::RNE)
-                                {
-                                    op.float(h.f32(inst.rs1), h.f32(inst.rs2), h.f32(inst.rs3))
-                                } else {
-                                    None
-                                };
-                                if let Some(r) = r {
-                                    h.set_f32(inst.rd, r.bits);
-                                    h.raise_fflags(r.flags);
-                                    straight_on!(Done::Fpu {
-                                        unit: c % FPU_INSTANCES as usize,
-                                    });
-                                }
-                            } else if op != Op::None {
-                                // No call, no bus, no trap.
-                                let a = h.x(inst.rs1);
-                                let b = if op.uses_rs2() {
-                                    h.x(inst.rs2)
-                                } else {
-                                    inst.imm as u32
-                                };
-                                if !op.is_branch() {
-                                    h.set_x(inst.rd, op.value(a, b));
-                                    if op == Op::Mul {
-                                        straight_on!(Done::Mul);
+                            // An integer op (a constant in each arm, so that its value, second
+                            // operand and class fold to its own code); no call, no bus, no trap.
+                            macro_rules! int {
+                                ($op:expr) => {{
+                                    let a = h.x(inst.rs1);
+                                    let b = if $op.uses_rs2() {
+                                        h.x(inst.rs2)
+                                    } else {
+                                        inst.imm as u32
+                                    };
+                                    h.set_x(inst.rd, $op.value(a, b));
+                                    straight_on!(if $op == Op::Mul { Done::Mul } else { Done::Alu })
+                                }};
+                            }
+                            // A conditional branch not taken goes straight on.
+                            macro_rules! branch {
+                                ($op:expr) => {{
+                                    if !$op.taken(h.x(inst.rs1), h.x(inst.rs2)) {
+                                        straight_on!(Done::Branch {
+                                            taken: false,
+                                            misaligned: false,
+                                        })
                                     }
-                                    straight_on!(Done::Alu);
-                                } else if !op.taken(a, b) {
-                                    straight_on!(Done::Branch {
-                                        taken: false,
-                                        misaligned: false,
-                                    });
+                                }};
+                            }
+                            match op {
+                                Op::Lb
+                                | Op::Lh
+                                | Op::Lw
+                                | Op::Lbu
+                                | Op::Lhu
+                                | Op::Flw
+                                | Op::Sb
+                                | Op::Sh
+                                | Op::Sw
+                                | Op::Fsw => {
+                                    // A load or store in line (see `isa::inline`); a fault goes to
+                                    // the general step, which takes the trap.
+                                    if op.float_data() && !h.fp_enabled() {
+                                        // `flw`/`fsw` with `mstatus.FS` Off: its exec traps.
+                                        break 'page Exit::Slow;
+                                    }
+                                    let addr = h.x(inst.rs1).wrapping_add(inst.imm as u32);
+                                    let size = op.size();
+                                    bus.now = now;
+                                    if op.is_load() {
+                                        let Ok(v) = bus.load(addr, size) else {
+                                            break 'page Exit::Slow;
+                                        };
+                                        if op.float_data() {
+                                            h.set_f32(inst.rd, v);
+                                        } else {
+                                            h.set_x(inst.rd, op.loaded(v));
+                                        }
+                                    } else {
+                                        let v = if op.float_data() {
+                                            h.f32(inst.rs2)
+                                        } else {
+                                            h.x(inst.rs2)
+                                        };
+                                        if bus.store(addr, size, v).is_err() {
+                                            break 'page Exit::Slow;
+                                        }
+                                    }
+                                    h.instret += 1;
+                                    h.pc = pc.wrapping_add(inst.len as u32);
+                                    s += inst.len as usize / 2;
+                                    let done = Done::Memory { addr, size };
+                                    core.complete_inline(
+                                        units,
+                                        &mut now,
+                                        inst,
+                                        issue,
+                                        done,
+                                        &mut h.counters,
+                                    );
+                                    if bus.attention() {
+                                        break 'page Exit::Attend(inst.regs.dst[0]);
+                                    }
+                                    if s >= SLOTS {
+                                        continue 'page;
+                                    }
+                                    continue;
                                 }
+                                Op::FAdd
+                                | Op::FSub
+                                | Op::FMul
+                                | Op::FMadd
+                                | Op::FMsub
+                                | Op::FNmsub
+                                | Op::FNmadd => {
+                                    let r = if h.fp_enabled()
+                                        && h.rounding_mode(inst.rm) == Some(fpu::rm::RNE)
+                                    {
+                                        op.float(h.f32(inst.rs1), h.f32(inst.rs2), h.f32(inst.rs3))
+                                    } else {
+                                        None
+                                    };
+                                    if let Some(r) = r {
+                                        h.set_f32(inst.rd, r.bits);
+                                        h.raise_fflags(r.flags);
+                                        straight_on!(Done::Fpu {
+                                            unit: c % FPU_INSTANCES as usize,
+                                        });
+                                    }
+                                }
+                                Op::Add => int!(Op::Add),
+                                Op::Sub => int!(Op::Sub),
+                                Op::Sll => int!(Op::Sll),
+                                Op::Slt => int!(Op::Slt),
+                                Op::Sltu => int!(Op::Sltu),
+                                Op::Xor => int!(Op::Xor),
+                                Op::Srl => int!(Op::Srl),
+                                Op::Sra => int!(Op::Sra),
+                                Op::Or => int!(Op::Or),
+                                Op::And => int!(Op::And),
+                                Op::Mul => int!(Op::Mul),
+                                Op::Addi => int!(Op::Addi),
+                                Op::Slti => int!(Op::Slti),
+                                Op::Sltiu => int!(Op::Sltiu),
+                                Op::Xori => int!(Op::Xori),
+                                Op::Ori => int!(Op::Ori),
+                                Op::Andi => int!(Op::Andi),
+                                Op::Slli => int!(Op::Slli),
+                                Op::Srli => int!(Op::Srli),
+                                Op::Srai => int!(Op::Srai),
+                                Op::Lui => int!(Op::Lui),
+                                Op::Beq => branch!(Op::Beq),
+                                Op::Bne => branch!(Op::Bne),
+                                Op::Blt => branch!(Op::Blt),
+                                Op::Bge => branch!(Op::Bge),
+                                Op::Bltu => branch!(Op::Bltu),
+                                Op::Bgeu => branch!(Op::Bgeu),
+                                Op::None => {}
                             }
                             if op.is_branch() {
                                 // Taken.
