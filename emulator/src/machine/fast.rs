@@ -205,37 +205,29 @@ impl Machine {
                                     }
                                 }};
                             }
-                            match op {
-                                Op::Lb
-                                | Op::Lh
-                                | Op::Lw
-                                | Op::Lbu
-                                | Op::Lhu
-                                | Op::Flw
-                                | Op::Sb
-                                | Op::Sh
-                                | Op::Sw
-                                | Op::Fsw => {
-                                    // A load or store in line (see `isa::inline`); a fault goes to
-                                    // the general step, which takes the trap.
-                                    if op.float_data() && !h.fp_enabled() {
+                            // A load or store in line (a constant op in each arm, so that its
+                            // size, direction and register file fold); a fault goes to the general
+                            // step, which takes the trap.
+                            macro_rules! mem {
+                                ($op:expr) => {{
+                                    if $op.float_data() && !h.fp_enabled() {
                                         // `flw`/`fsw` with `mstatus.FS` Off: its exec traps.
                                         break 'page Exit::Slow;
                                     }
                                     let addr = h.x(inst.rs1).wrapping_add(inst.imm as u32);
-                                    let size = op.size();
+                                    let size = $op.size();
                                     bus.now = now;
-                                    if op.is_load() {
+                                    if $op.is_load() {
                                         let Ok(v) = bus.load(addr, size) else {
                                             break 'page Exit::Slow;
                                         };
-                                        if op.float_data() {
+                                        if $op.float_data() {
                                             h.set_f32(inst.rd, v);
                                         } else {
-                                            h.set_x(inst.rd, op.loaded(v));
+                                            h.set_x(inst.rd, $op.loaded(v));
                                         }
                                     } else {
-                                        let v = if op.float_data() {
+                                        let v = if $op.float_data() {
                                             h.f32(inst.rs2)
                                         } else {
                                             h.x(inst.rs2)
@@ -263,7 +255,19 @@ impl Machine {
                                         continue 'page;
                                     }
                                     continue;
-                                }
+                                }};
+                            }
+                            match op {
+                                Op::Lb => mem!(Op::Lb),
+                                Op::Lh => mem!(Op::Lh),
+                                Op::Lw => mem!(Op::Lw),
+                                Op::Lbu => mem!(Op::Lbu),
+                                Op::Lhu => mem!(Op::Lhu),
+                                Op::Flw => mem!(Op::Flw),
+                                Op::Sb => mem!(Op::Sb),
+                                Op::Sh => mem!(Op::Sh),
+                                Op::Sw => mem!(Op::Sw),
+                                Op::Fsw => mem!(Op::Fsw),
                                 Op::FAdd
                                 | Op::FSub
                                 | Op::FMul
