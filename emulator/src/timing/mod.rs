@@ -454,7 +454,14 @@ impl CoreTiming {
         }
         // Operands: the instruction waits for its latest source (register 0, the "no register"
         // of the usage lists, is never written, so it is always ready).
-        let [s0, s1, s2] = inst.regs.src.map(|s| self.ready[s as usize]);
+        // (Each source index read by itself: a copy of the three would be one wide load and
+        // shifts.)
+        let src = &inst.regs.src;
+        let (s0, s1, s2) = (
+            self.ready[src[0] as usize],
+            self.ready[src[1] as usize],
+            self.ready[src[2] as usize],
+        );
         let issue = (*now).max(s0.max(s1).max(s2));
         if issue >= lim && shared_class(inst.class) {
             self.stop = Stop {
