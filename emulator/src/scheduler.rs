@@ -139,11 +139,10 @@ impl Doubled {
             if ran >= m {
                 let ties = self.ties - 1 + (ran == m) as u32;
                 // The first core in rotating order at `m`: one of the cores other than the one
-                // that ran is (`self.ties` of them), so the search stops before it.
-                let mut i = rr;
-                while self.keys[i] != m {
-                    i += 1;
-                }
+                // that ran is (`self.ties` of them), so the search finds it within `n - 1` keys
+                // of `rr`. (It runs over a window of fixed length: no bounds tests.)
+                let w: &[u64; MAX_CORES] = self.keys[rr..rr + MAX_CORES].try_into().expect("keys");
+                let i = rr + w.iter().position(|&k| k == m).unwrap_or(0);
                 let core = if i >= n { i - n } else { i };
                 if ties > 0 {
                     self.ties = ties;
