@@ -348,10 +348,12 @@ impl Machine {
                                 // Fetched (through the same gate), executed by the general step.
                                 break 'page Exit::Slow;
                             }
-                            match general_step(
-                                h, core, units, bus, page, p, inst, pc, issue, c, &mut now, &mut s,
-                            ) {
-                                Flow::Next => {}
+                            let (t, flow) = general_step(
+                                h, core, units, bus, page, p, inst, pc, issue, c, now, s,
+                            );
+                            now = t;
+                            match flow {
+                                Flow::Next(next) => s = next,
                                 Flow::Page => continue 'page,
                                 Flow::Slow => break 'page Exit::Slow,
                                 Flow::Attend(d) => break 'page Exit::Attend(d),
@@ -420,8 +422,8 @@ impl Machine {
 
 /// Where the fast loop goes after [`general_step`].
 enum Flow {
-    /// The next instruction on this page.
-    Next,
+    /// The next instruction is on this page, at this slot.
+    Next(usize),
     /// A page lookup (control left the page).
     Page,
     /// The general step runs the instruction (a trap).
@@ -446,11 +448,11 @@ fn general_step(
     pc: u32,
     issue: u64,
     c: usize,
-    now: &mut u64,
-    s: &mut usize,
-) -> Flow {
-    h.cycle = *now;
-    bus.now = *now;
+    mut now: u64,
+    mut s: usize,
+) -> (u64, Flow) {
+    h.cycle = now;
+    bus.now = now;
     let divisor = if inst.class == Class::Div {
         h.x(inst.rs2)
     } else {
@@ -459,22 +461,26 @@ fn general_step(
     let (taken, misaligned, flow) = match (inst.exec)(h, inst, bus) {
         Next::Seq | Next::Sleep => {
             h.pc = pc.wrapping_add(inst.len as u32);
-            *s += inst.len as usize / 2;
-            let flow = if *s >= SLOTS { Flow::Page } else { Flow::Next };
+            s += inst.len as usize / 2;
+            let flow = if s >= SLOTS {
+                Flow::Page
+            } else {
+                Flow::Next(s)
+            };
             (false, false, flow)
         }
         Next::Jump(t) => {
             h.pc = t;
-            *s = ((t >> 1) as usize) & (SLOTS - 1);
+            s = ((t >> 1) as usize) & (SLOTS - 1);
             // Where the next instruction is on this page, if it is.
             let here = DecodeCache::same_page(pc, p, t).is_some();
-            let flow = if here { Flow::Next } else { Flow::Page };
-            (true, misaligned_target(page, here, *s, t, bus), flow)
+            let flow = if here { Flow::Next(s) } else { Flow::Page };
+            (true, misaligned_target(page, here, s, t, bus), flow)
         }
         Next::Trap(_) => {
             // Undo nothing: the general path's handler takes it.
             h.pc = pc;
-            return Flow::Slow;
+            return (now, Flow::Slow);
         }
     };
     h.instret += 1;
@@ -488,7 +494,7 @@ fn general_step(
     };
     core.complete(
         units,
-        now,
+        &mut now,
         c,
         inst,
         &ex,
@@ -497,7 +503,7 @@ fn general_step(
         &mut h.counters,
     );
     if bus.attention() {
-        return Flow::Attend(inst.regs.dst[0]);
+        return (now, Flow::Attend(inst.regs.dst[0]));
     }
-    flow
+    (now, flow)
 }

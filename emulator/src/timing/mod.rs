@@ -445,7 +445,14 @@ impl CoreTiming {
                     // The fetch itself must wait (tested here: no call just to learn that).
                     return Err(*now);
                 }
-                self.fetch(&mut units.icache, first, last, now, lim, k)?;
+                // (The clock goes by value: a reference would keep the caller's in memory.)
+                match self.fetch(&mut units.icache, first, last, *now, lim, k) {
+                    Ok(t) => *now = t,
+                    Err(t) => {
+                        *now = t;
+                        return Err(t);
+                    }
+                }
                 self.fetched = pc;
             }
         } else {
@@ -691,23 +698,23 @@ impl CoreTiming {
         icache: &mut ICache,
         first: u32,
         last: u32,
-        now: &mut u64,
+        mut now: u64,
         lim: u64,
         k: &mut Counters,
-    ) -> Result<(), u64> {
+    ) -> Result<u64, u64> {
         if first != self.fetch_line {
-            if *now >= lim {
-                return Err(*now);
+            if now >= lim {
+                return Err(now);
             }
-            *now = self.fetch_line_at(icache, first, *now, k);
+            now = self.fetch_line_at(icache, first, now, k);
         }
         if last != first {
-            if *now >= lim {
-                return Err(*now);
+            if now >= lim {
+                return Err(now);
             }
-            *now = self.fetch_line_at(icache, last, *now, k);
+            now = self.fetch_line_at(icache, last, now, k);
         }
-        Ok(())
+        Ok(now)
     }
 }
 
