@@ -126,8 +126,9 @@ impl Doubled {
     /// When the choice is the last core at that key, the same search finds it, and `second` is
     /// the lowest key of the other cores: one pass without the rotation. The search is a branch
     /// that the host predicts, so the next turn starts before the keys are compared; the pass over
-    /// all the keys in rotation is a chain of conditional moves that the next turn waits for. (On
-    /// the 9-core speed benchmark every switch takes one of the two shortcuts.)
+    /// all the keys in rotation is a chain of conditional moves that the next turn waits for. (All but
+    /// one of the 2.9 million switches of the 9-core speed benchmark at OUTER = 4,000 take one of
+    /// the two shortcuts.)
     #[inline(always)]
     pub fn pick(&mut self, rr: usize) -> Option<Choice> {
         let n = self.n;
