@@ -14,10 +14,13 @@
 //! The firmware is the corev build unless [`measure_on`] names another ISA profile (`mclsim
 //! profile --isa gap9`: the build with floats in the integer registers, `crate::firmware`).
 
-use crate::mcl::{run_emulated, Inputs, MapInput, RunConfig, RunError, StepData};
+use crate::mcl::{
+    run_emulated_observed, Inputs, MapInput, RunConfig, RunError, RunOptions, StepData,
+};
 use crate::memory::{fit, Query};
 use emulator::counters::Counters;
 use emulator::isa::profile::Isa;
+use emulator::Observer;
 use kernels::init;
 use kernels::map::{GridGeometry, OccupancyGrid, FREE, OCCUPIED};
 use kernels::motion::OdomIncrement;
@@ -197,19 +200,39 @@ pub fn measure(case: &Case) -> Result<Measured, RunError> {
 /// Run a case on the emulated cluster with the firmware built for `isa`, decoded in that
 /// profile, and measure its steps.
 pub fn measure_on(case: &Case, isa: Isa) -> Result<Measured, RunError> {
+    measure_observed(case, isa, None)
+}
+
+/// [`measure_on`] with an observer watching the firmware run (`emulator::observe`); the figures
+/// are those of the run without it. A case whose map does not fit L1 runs twice (the first run
+/// stops at the firmware's plan, before any update); the observer sees both.
+pub fn measure_observed(
+    case: &Case,
+    isa: Isa,
+    mut observer: Option<&mut dyn Observer>,
+) -> Result<Measured, RunError> {
     let inp = inputs(case).map_err(RunError::Input)?;
     let cfg = RunConfig {
         isa,
         ..config(case)
     };
-    let run = match run_emulated(&cfg, &inp) {
+    let options = RunOptions::default();
+    let first = run_emulated_observed(
+        &cfg,
+        &inp,
+        &options,
+        observer.as_mut().map(|o| &mut **o as &mut dyn Observer),
+    );
+    let run = match first {
         // A map that does not fit L1 next to the particles goes to L2.
-        Err(RunError::Plan(_)) => run_emulated(
+        Err(RunError::Plan(_)) => run_emulated_observed(
             &RunConfig {
                 map_at: MapPlacement::L2,
                 ..cfg
             },
             &inp,
+            &options,
+            observer,
         )?,
         r => r?,
     };

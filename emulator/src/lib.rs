@@ -14,6 +14,7 @@ pub mod isa;
 pub mod loader;
 pub mod machine;
 pub mod memory;
+pub mod observe;
 pub mod outcome;
 pub mod scheduler;
 #[cfg(test)]
@@ -23,5 +24,6 @@ pub mod trace;
 
 pub use loader::{LoadError, Program};
 pub use machine::{Config, Machine};
+pub use observe::{Flow, Observer, Retired, View};
 pub use outcome::{CoreStats, Exit, Outcome};
 pub use trace::Tracer;

@@ -38,10 +38,10 @@ use crate::isa::profile::Isa;
 use crate::isa::{self, Class, Exception, Next};
 use crate::loader::{LoadError, Program};
 use crate::memory::{Bus, Stop};
+use crate::observe::{Flow, Marker, Observer, Retired, View};
 use crate::outcome::{CoreStats, Exit, Outcome};
 use crate::scheduler;
-use crate::timing::{ClusterTiming, Executed, Issued};
-use crate::trace::Tracer;
+use crate::timing::{ClusterTiming, Executed};
 
 mod fast;
 mod hwloop;
@@ -107,6 +107,9 @@ pub struct Machine {
     /// Per core, where the fast timed loop left it: pc, decode-cache page and slot packed by
     /// [`Cursor`], so a core switch needs no decode-cache lookup.
     cursor: Vec<Cursor>,
+    /// An observer watches the run: markers are kept in `marker_log` for it.
+    observed: bool,
+    marker_log: Vec<Marker>,
 }
 
 /// What one instruction step ended with.
@@ -150,29 +153,31 @@ impl Machine {
             rescan: false,
             pending: vec![0; cores as usize],
             cursor: vec![Cursor::NONE; cores as usize],
+            observed: false,
+            marker_log: Vec::new(),
         })
     }
 
-    /// Run to the end. With a tracer, one line per instruction goes to it.
-    pub fn run(&mut self, mut trace: Option<&mut Tracer>) -> Outcome {
-        if let Some(t) = trace.as_mut() {
-            t.isa = self.isa;
-        }
+    /// Run to the end. With an observer (`observe`; the instruction trace is one), the run takes
+    /// the general path and tells it every instruction; the cycles and counters are those of the
+    /// same run without it.
+    pub fn run(&mut self, mut obs: Option<&mut dyn Observer>) -> Outcome {
+        self.observed = obs.is_some();
         if let Some(t) = self.timing.as_mut() {
-            t.trace = trace.is_some();
+            t.trace = obs.is_some();
         }
         let exit = if self.timing.is_some() {
-            let exit = self.run_timed(&mut trace);
+            let exit = self.run_timed(&mut obs);
             self.finish_pending();
             exit
         } else {
             loop {
-                if let Some(e) = self.run_round(&mut trace) {
+                if let Some(e) = self.run_round(&mut obs) {
                     break e;
                 }
             }
         };
-        Outcome {
+        let outcome = Outcome {
             exit,
             cores: self
                 .harts
@@ -193,6 +198,84 @@ impl Machine {
             console: std::mem::take(&mut self.bus.console),
             timed: self.timing.is_some(),
             late_requests: self.timing.as_ref().map_or(0, |t| t.units.late_requests()),
+        };
+        if let Some(o) = obs {
+            self.flush_markers(o);
+            let clock = self.clocks();
+            let mut view = View {
+                isa: self.isa,
+                harts: &mut self.harts,
+                bus: &mut self.bus,
+                clock: &clock,
+                asleep: &self.asleep,
+            };
+            o.finish(&mut view, &outcome);
+        }
+        outcome
+    }
+
+    /// Every core's clock (timing mode) or cycle count (functional mode).
+    fn clocks(&self) -> Vec<u64> {
+        match &self.timing {
+            Some(t) => t.clock[..self.harts.len()].to_vec(),
+            None => self.harts.iter().map(|h| h.cycle).collect(),
+        }
+    }
+
+    /// Ask the observer before core `c`'s next instruction.
+    #[cold]
+    fn observe_before(&mut self, o: &mut dyn Observer, c: usize) -> Flow {
+        let clock = self.clocks();
+        let mut view = View {
+            isa: self.isa,
+            harts: &mut self.harts,
+            bus: &mut self.bus,
+            clock: &clock,
+            asleep: &self.asleep,
+        };
+        o.before(&mut view, c)
+    }
+
+    /// Tell the observer of core `c`'s instruction (state before it: `before`), then of the
+    /// markers it stored.
+    #[cold]
+    fn observe_retired(
+        &mut self,
+        o: &mut dyn Observer,
+        c: usize,
+        before: &Hart,
+        issued: Option<crate::timing::Issued>,
+    ) {
+        let inst = self.cache.get(before.pc, &mut self.bus).ok().copied();
+        let access = inst.and_then(|i| {
+            matches!(
+                i.class,
+                Class::Load | Class::Store | Class::Amo | Class::EventLoad
+            )
+            .then_some(self.bus.last_access)
+        });
+        let clock = self.clocks();
+        let mut view = View {
+            isa: self.isa,
+            harts: &mut self.harts,
+            bus: &mut self.bus,
+            clock: &clock,
+            asleep: &self.asleep,
+        };
+        let r = Retired {
+            core: c,
+            before,
+            inst: inst.as_ref(),
+            issued,
+            access,
+        };
+        o.retired(&mut view, &r);
+        self.flush_markers(o);
+    }
+
+    fn flush_markers(&mut self, o: &mut dyn Observer) {
+        for m in std::mem::take(&mut self.marker_log) {
+            o.marker(&m);
         }
     }
 
@@ -212,7 +295,7 @@ impl Machine {
     }
 
     /// Functional mode: give every awake core one turn; `Some` when the run is over.
-    fn run_round(&mut self, trace: &mut Option<&mut Tracer>) -> Option<Exit> {
+    fn run_round(&mut self, obs: &mut Option<&mut dyn Observer>) -> Option<Exit> {
         let single = self.harts.len() == 1;
         let mut any_awake = false;
         for c in 0..self.harts.len() {
@@ -222,16 +305,19 @@ impl Machine {
             any_awake = true;
             self.bus.core = c as u32;
             let quantum = if single { 4096 } else { QUANTUM };
-            let step = match trace {
-                Some(t) => {
+            let step = match obs {
+                Some(o) => {
                     let mut last = Step::Ran;
                     for _ in 0..quantum {
+                        if self.observe_before(&mut **o, c) == Flow::Stop {
+                            return Some(Exit::Stopped);
+                        }
                         let h = &mut self.harts[c];
                         h.cycle += 1;
                         self.bus.now += 1;
                         let before = self.harts[c].clone();
                         last = self.step(c, None);
-                        t.instruction(&before, &self.harts[c], &mut self.bus, None);
+                        self.observe_retired(&mut **o, c, &before, None);
                         if !matches!(last, Step::Ran) {
                             break;
                         }
@@ -352,7 +438,7 @@ impl Machine {
     }
 
     /// Timing mode: step the lowest-clock awake core until its clock passes the next one's.
-    fn run_timed(&mut self, trace: &mut Option<&mut Tracer>) -> Exit {
+    fn run_timed(&mut self, obs: &mut Option<&mut dyn Observer>) -> Exit {
         let n = self.harts.len();
         loop {
             // Pick the awake core with the earliest time (ties: rotating order), and the earliest
@@ -389,7 +475,7 @@ impl Machine {
             }
             self.rr = if c + 1 == n { 0 } else { c + 1 };
             let limit = second.min(self.max_cycles.saturating_add(1));
-            if trace.is_none() {
+            if obs.is_none() {
                 if self.finish_access(c, limit) {
                     continue;
                 }
@@ -429,7 +515,7 @@ impl Machine {
                     .cache
                     .get(self.harts[c].pc, &mut self.bus)
                     .is_ok_and(|i| i.class == Class::System);
-                let step = self.step_timed(c, trace);
+                let step = self.step_timed(c, obs);
                 match step {
                     Step::Ran => {}
                     Step::Slept => {
@@ -579,11 +665,17 @@ impl Machine {
     /// One instruction on core `c` with the timing model (none while the core has an access
     /// left for later: it waits for its turn).
     #[inline(always)]
-    fn step_timed(&mut self, c: usize, trace: &mut Option<&mut Tracer>) -> Step {
+    fn step_timed(&mut self, c: usize, obs: &mut Option<&mut dyn Observer>) -> Step {
         let timing = self.timing.as_mut().expect("timing mode");
         if timing.cores[c].has_pending() {
             return Step::Ran;
         }
+        if let Some(o) = obs.as_mut() {
+            if self.observe_before(&mut **o, c) == Flow::Stop {
+                return Step::Stopped(Exit::Stopped);
+            }
+        }
+        let timing = self.timing.as_mut().expect("timing mode");
         // The core runs on: it is no longer stopped before a request.
         timing.key[c] = 0;
         let early = std::mem::take(&mut timing.early[c]);
@@ -592,7 +684,7 @@ impl Machine {
         h.cycle = now;
         self.bus.core = c as u32;
         self.bus.now = now;
-        let before = trace.as_ref().map(|_| h.clone());
+        let before = obs.as_ref().map(|_| h.clone());
         let sleep = h.counters.sleep;
         let mut ex = Executed {
             pc: h.pc,
@@ -627,14 +719,14 @@ impl Machine {
             timing.sleep_until(c, woke, &mut h.counters);
         }
         h.cycle = timing.clock[c];
-        if let (Some(t), Some(b)) = (trace.as_mut(), before) {
+        if let (Some(o), Some(b)) = (obs.as_mut(), before) {
             let mut last = timing.last;
             if early > 0 {
                 last.stall += early;
                 last.cause = "icache";
             }
-            let issue = issued.then_some((c, last));
-            t.instruction(&b, &self.harts[c], &mut self.bus, issue);
+            let issue = issued.then_some(last);
+            self.observe_retired(&mut **o, c, &b, issue);
         }
         step
     }
@@ -745,6 +837,14 @@ impl Machine {
             let mut now = h.counters;
             now.instructions = h.instret;
             now.cycles = self.bus.now;
+            if self.observed {
+                self.marker_log.push(Marker {
+                    core,
+                    id,
+                    begin,
+                    counters: now,
+                });
+            }
             if begin {
                 self.profile.begin(core, id, &now);
             } else {
@@ -785,6 +885,3 @@ impl Machine {
         Step::Ran
     }
 }
-
-/// Issue information of a traced instruction: (core, issue).
-pub type TracedIssue = Option<(usize, Issued)>;

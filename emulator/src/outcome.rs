@@ -38,6 +38,8 @@ pub enum Exit {
     /// A hardware loop broke a constraint of the core (`isa::pulp::hwloop`, checked when a core
     /// first reaches the loop's end).
     HwLoop(Violation),
+    /// An observer ended the run (a debugger's kill or detach, `observe::Flow::Stop`).
+    Stopped,
 }
 
 impl Exit {
@@ -77,6 +79,7 @@ impl std::fmt::Display for Exit {
             Exit::Dma(e) => write!(f, "{e}"),
             Exit::DispatchOverflow(o) => write!(f, "{o}"),
             Exit::HwLoop(v) => write!(f, "{v}"),
+            Exit::Stopped => write!(f, "stopped by an observer (the debugger ended the run)"),
         }
     }
 }

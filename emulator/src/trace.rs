@@ -5,6 +5,7 @@
 use crate::hart::Hart;
 use crate::isa;
 use crate::memory::Bus;
+use crate::observe::{Observer, Retired, View};
 use crate::timing::Issued;
 use std::io::Write;
 
@@ -83,5 +84,13 @@ impl<'a> Tracer<'a> {
             ));
         }
         let _ = writeln!(self.out, "{line}");
+    }
+}
+
+impl Observer for Tracer<'_> {
+    fn retired(&mut self, view: &mut View<'_>, r: &Retired<'_>) {
+        self.isa = view.isa;
+        let issued = r.issued.map(|i| (r.core, i));
+        self.instruction(r.before, &view.harts[r.core], view.bus, issued);
     }
 }

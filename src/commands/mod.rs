@@ -5,6 +5,7 @@ pub mod gate;
 pub mod import_recording;
 pub mod localize;
 pub mod memory;
+pub mod observe;
 pub mod placement;
 pub mod power;
 pub mod profile;

@@ -16,7 +16,7 @@ use kernels::variant::Variant;
 use mailbox::plan::Capacity;
 use mailbox::{ParticleLayout, ParticlePlacement};
 use mclsim::paper;
-use mclsim::profile::{measure_on, placement_name, Case, Measured};
+use mclsim::profile::{measure_observed, measure_on, placement_name, Case, Measured};
 use rayon::prelude::*;
 use serde_json::json;
 
@@ -76,6 +76,8 @@ pub struct Args {
     /// Print the rows as JSON lines: one compact object per line, for jq or pandas.
     #[arg(long)]
     json_lines: bool,
+    #[command(flatten)]
+    observe: super::observe::Args,
     /// Run only the K-th of N contiguous slices of the configuration list (1 <= K <= N <= 4096)
     /// and print it as JSON for `mclsim merge` (needs --json or --json-lines).
     #[arg(long, value_name = "K/N", value_parser = shard::parse)]
@@ -180,6 +182,7 @@ pub fn main(a: Args) -> Result<i32> {
     }
     // Every shard checks the whole sweep above, and runs its slice.
     let total = cases.len();
+    a.observe.check(total)?;
     if let Some(s) = a.shard {
         cases = cases[s.range(total)].to_vec();
     }
@@ -200,8 +203,21 @@ pub fn main(a: Args) -> Result<i32> {
                     c.cores
                 )
             };
+            let watched = a.observe.any();
+            let name = |case: &Case| (total > 1).then(|| config_name(&groups[*g], case));
             let m = if groups[*g].placement == Placement::Auto {
-                auto(c, &cap_of(isa), isa).map_err(fail)
+                // Watched: the winner once more, with the observers.
+                auto(c, &cap_of(isa), isa).map_err(fail).and_then(|(w, m)| {
+                    if watched {
+                        watch(&a.observe, &w, isa, name(&w).as_deref())
+                            .map_err(|e| fail(e.to_string()))?;
+                    }
+                    Ok((w, m))
+                })
+            } else if watched {
+                watch(&a.observe, c, isa, name(c).as_deref())
+                    .map_err(|e| fail(e.to_string()))
+                    .map(|m| (*c, m))
             } else {
                 measure_on(c, isa)
                     .map_err(|e| fail(e.to_string()))
@@ -253,6 +269,39 @@ pub fn main(a: Args) -> Result<i32> {
         instructions as f64 / 1e6
     );
     Ok(0)
+}
+
+/// A file name stem for a configuration (the watching options' outputs on a sweep).
+fn config_name(g: &Group, c: &Case) -> String {
+    format!(
+        "{}-{}-{}p-{}c-{}-{}-{}b-{}",
+        g.isa.name(),
+        c.variant.name(),
+        c.particles,
+        c.cores,
+        placement_name(c.placement),
+        c.layout.name(),
+        c.beams / 2,
+        c.obs_model.name()
+    )
+}
+
+/// Run `c` on `isa` with the observers `args` asks for, write their outputs (`name`: see
+/// `observe::Watch::write`) and return the figures (those of the run unwatched).
+fn watch(args: &super::observe::Args, c: &Case, isa: Isa, name: Option<&str>) -> Result<Measured> {
+    let subject = super::observe::Subject {
+        elf: mclsim::firmware::elf(isa),
+        isa,
+        clock_hz: cost_models::CLOCK_HZ,
+    };
+    let mut w = super::observe::Watch::new(args, &subject)?;
+    let m = {
+        let mut fan = emulator::observe::Fanout::default();
+        w.attach(&mut fan);
+        measure_observed(c, isa, Some(&mut fan)).map_err(|e| anyhow::anyhow!("{e}"))?
+    };
+    w.write(args, name)?;
+    Ok(m)
 }
 
 /// `--placement auto` on `isa`: the fastest placement that fits, measured (the corev firmware:

@@ -13,6 +13,7 @@ use anyhow::{anyhow, bail, Context, Result};
 use emulator::counters::{Counters, NAMES};
 use emulator::devices::dma::{DmaError, Side};
 use emulator::memory::Bus;
+use emulator::observe::Fanout;
 use emulator::{Config, Exit, Machine, Outcome, Program, Tracer};
 use serde_json::json;
 use std::io::Write;
@@ -50,6 +51,8 @@ pub struct Args {
     /// Print the result as JSON.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    observe: super::observe::Args,
     /// After the run (whatever its end), write the memory from the ELF symbol `begin_signature` to
     /// `end_signature` to FILE as lowercase hex, one line per `--signature-granularity` bytes, most
     /// significant byte first (Spike's `+signature=`, Sail's `--test-signature`).
@@ -148,17 +151,33 @@ pub fn main(a: Args) -> Result<i32> {
         }
         None => None,
     };
+    let subject = super::observe::Subject {
+        elf: &bytes,
+        isa: a.isa,
+        clock_hz: cost_models::CLOCK_HZ,
+    };
+    let mut watch = super::observe::Watch::new(&a.observe, &subject)?;
     let start = std::time::Instant::now();
-    let outcome = if a.trace || a.trace_timing {
+    let outcome = {
         let stderr = std::io::stderr();
         let mut w = std::io::BufWriter::new(stderr.lock());
         let mut tracer = Tracer::new(&mut w, a.trace, a.trace_timing);
-        let o = machine.run(Some(&mut tracer));
+        let mut fan = Fanout::default();
+        if a.trace || a.trace_timing {
+            fan.observers.push(&mut tracer);
+        }
+        watch.attach(&mut fan);
+        let o = if fan.observers.is_empty() {
+            machine.run(None)
+        } else {
+            machine.run(Some(&mut fan))
+        };
+        drop(fan);
+        drop(tracer);
         w.flush()?;
         o
-    } else {
-        machine.run(None)
     };
+    watch.write(&a.observe, None)?;
     let host_seconds = start.elapsed().as_secs_f64();
     if let Some((path, mut file, (begin, end))) = signature {
         let bytes = machine
@@ -322,6 +341,7 @@ fn to_json(name: &str, o: &Outcome) -> serde_json::Value {
             json!({"core": v.core, "loop": v.index, "lpstart": v.start, "lpend": v.end,
                    "lpcount": v.count, "rule": v.rule.to_string()}),
         ),
+        Exit::Stopped => ("stopped", json!(null)),
     };
     json!({
         "program": name,

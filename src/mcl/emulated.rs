@@ -8,7 +8,7 @@
 use std::sync::OnceLock;
 
 use emulator::isa::profile::Isa;
-use emulator::{Config, Exit, Machine, Outcome, Program};
+use emulator::{Config, Exit, Machine, Observer, Outcome, Program};
 use kernels::fp16::F16;
 use kernels::particles::{Particle, Pose};
 use kernels::variant::Variant;
@@ -128,6 +128,17 @@ pub fn run_emulated_with(
     inputs: &Inputs,
     options: &RunOptions,
 ) -> Result<EmulatedRun, RunError> {
+    run_emulated_observed(config, inputs, options, None)
+}
+
+/// Run on the emulator with an observer watching the firmware (`emulator::observe`: timelines,
+/// cycle profiles by function); the cycles are those of the same run without it.
+pub fn run_emulated_observed(
+    config: &RunConfig,
+    inputs: &Inputs,
+    options: &RunOptions,
+    observer: Option<&mut dyn Observer>,
+) -> Result<EmulatedRun, RunError> {
     if !inputs.map.suits(config.variant) {
         return Err(RunError::Input(format!(
             "the map's cells are not those of {}",
@@ -149,7 +160,7 @@ pub fn run_emulated_with(
     config.mailbox_config(inputs).write_le(&mut cfg);
     write(&mut m, at + Mailbox::CONFIG_OFFSET as u32, &cfg)?;
 
-    let outcome = m.run(None);
+    let outcome = m.run(observer);
     let out = read(
         &m,
         at + Mailbox::OUTPUT_OFFSET as u32,

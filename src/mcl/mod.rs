@@ -17,7 +17,8 @@ pub mod inputs;
 pub mod native;
 
 pub use emulated::{
-    capacity, capacity_for, run_emulated, run_emulated_with, EmulatedRun, RunOptions,
+    capacity, capacity_for, run_emulated, run_emulated_observed, run_emulated_with, EmulatedRun,
+    RunOptions,
 };
 pub use inputs::{DistanceCells, Inputs, MapInput, RunConfig, StepData, StepOutput};
 pub use native::{run_native, NativeRun};
