@@ -240,6 +240,9 @@ fn stress_rows_rates_models_figures_and_determinism() {
                 assert_eq!(x["variant"], variant, "{x}");
                 assert_eq!(x["particles"], 256);
                 assert_eq!(x["runs"], 1);
+                // Each model's own default sigma_obs (no --sigma-obs given).
+                let sigma = if model == "robust" { 0.25 } else { 0.35 };
+                assert_eq!(x["sigma_obs"].as_f64(), Some(sigma as f32 as f64), "{x}");
                 for key in [
                     "sensors",
                     "beams_per_sensor",
@@ -318,4 +321,44 @@ fn stress_and_kidnap_shards_merge_into_the_unsharded_rows() {
             "{study:?}"
         );
     }
+}
+
+/// `--sigma-obs` defaults per observation model (0.35 m Gaussian, 0.25 m robust), a given value
+/// holds for both, and the value changes the run.
+#[test]
+fn sigma_obs_defaults_per_model() {
+    let base = [
+        "localize",
+        "--particles",
+        "256",
+        "--variant",
+        "fp32",
+        "--seeds",
+        "1",
+        "--sequences",
+        "0",
+        "--max-seconds",
+        "12",
+        "--json",
+    ];
+    let run = |extra: &[&str]| {
+        let mut a = base.to_vec();
+        a.extend_from_slice(extra);
+        rows(&a).0.remove(0)
+    };
+    let sigma = |r: &Value| r["sigma_obs"].as_f64().unwrap() as f32;
+    assert_eq!(sigma(&run(&[])), 0.35);
+    let robust = run(&["--obs-model", "robust"]);
+    assert_eq!(sigma(&robust), 0.25);
+    let given = run(&["--obs-model", "robust", "--sigma-obs", "0.35"]);
+    assert_eq!(sigma(&given), 0.35);
+    assert_ne!(
+        robust["ate_mean_m"], given["ate_mean_m"],
+        "sigma_obs reaches the filter"
+    );
+    assert_eq!(sigma(&run(&["--sigma-obs", "0.3"])), 0.3);
+    fails(
+        &["localize", "--sigma-obs", "0"],
+        &["--sigma-obs 0", "positive"],
+    );
 }

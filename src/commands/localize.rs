@@ -43,7 +43,7 @@ use kernels::particles::Pose;
 use kernels::variant::Variant;
 use mclsim::eval::metrics::{convergence_curve, evaluate, summarize, RunMetrics};
 use mclsim::eval::plots;
-use mclsim::eval::runner::{check_geometry, run, RunConfig, World, DEFAULT_SIGMA_OBS};
+use mclsim::eval::runner::{check_geometry, default_sigma_obs, run, RunConfig, World};
 use mclsim::eval::scenarios::standard_set_with;
 use mclsim::scenario::map_io::{read_map, write_map, Map};
 use mclsim::scenario::maze::{real_only, world};
@@ -81,9 +81,10 @@ pub struct Args {
     /// Use only the first SECONDS of each sequence (positive).
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true)]
     max_seconds: Option<f64>,
-    /// sigma_obs of the beam end-point model, metres (positive).
-    #[arg(long, value_name = "M", default_value_t = DEFAULT_SIGMA_OBS, allow_hyphen_values = true)]
-    sigma_obs: f32,
+    /// sigma_obs of the observation model, metres (positive); by default 0.35 with --obs-model
+    /// gaussian and 0.25 with robust (--stress: each model's own, unless given)
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    sigma_obs: Option<f32>,
     /// Beams per sensor: a list of 4, 8, 16, 24, ..., 64 (4: every other zone of the middle row;
     /// 8 to 64: that many middle rows of the 8x8 zones).
     #[arg(long, value_name = "B,...", default_value = "8", value_parser = values::beams,
@@ -250,8 +251,8 @@ pub fn main(a: Args) -> Result<i32> {
         }
     }
     let anneal = parse_anneal(&a.anneal)?;
-    if !(a.sigma_obs > 0.0 && a.sigma_obs.is_finite()) {
-        bail!("--sigma-obs must be positive");
+    if let Some(s) = a.sigma_obs.filter(|s| !(*s > 0.0 && s.is_finite())) {
+        bail!("--sigma-obs {s}: must be positive");
     }
     if let Some(m) = a.max_seconds.filter(|m| !(*m > 0.0 && m.is_finite())) {
         bail!("--max-seconds {m}: expected a positive number of seconds");
@@ -311,7 +312,7 @@ pub fn main(a: Args) -> Result<i32> {
         seqs = seqs.iter().map(|s| s.truncated(m)).collect();
     }
     let params = MclParams {
-        sigma_obs: a.sigma_obs,
+        sigma_obs: sigma_obs(&a, &a.obs_model.0),
         anneal,
         obs_model: a.obs_model.0,
         recovery: a.recovery,
@@ -399,7 +400,8 @@ pub fn main(a: Args) -> Result<i32> {
             .map(|c| {
                 let s = summarize(&c.runs);
                 json!({"particles": c.config.particles, "variant": c.config.variant.name(),
-                       "obs_model": a.obs_model.0.name(), "recovery": recovery_name(&a.recovery),
+                       "obs_model": a.obs_model.0.name(), "sigma_obs": sigma_obs(&a, &a.obs_model.0),
+                       "recovery": recovery_name(&a.recovery),
                        "sensors": c.config.sensors, "beams_per_sensor": c.config.beams,
                        "runs": s.runs, "success_rate": s.success_rate, "ate_rmse_m": num(s.ate_rmse),
                        "ate_mean_m": num(s.ate_mean), "convergence_s": num(s.convergence_s)})
@@ -464,7 +466,7 @@ fn print_table(
 ) {
     println!(
         "global localization: {} sequences x {} seeds, sigma_obs {} m (annealed {} over {} updates), {} observation model, native kernels ({:.1} s)",
-        seqs.len(), a.seeds.len(), a.sigma_obs, anneal.factor, anneal.updates, a.obs_model.0.name(), elapsed
+        seqs.len(), a.seeds.len(), sigma_obs(a, &a.obs_model.0), anneal.factor, anneal.updates, a.obs_model.0.name(), elapsed
     );
     println!(
         "particles  variant  sensors  beams  runs  success  ATE_rmse_m  ATE_mean_m  convergence_s"
@@ -722,4 +724,9 @@ fn parse_anneal(s: &str) -> Result<Anneal> {
         return Err(bad());
     }
     Ok(Anneal { factor, updates })
+}
+
+/// The sigma_obs a run of `model` uses: `--sigma-obs`, else the model's default.
+pub(crate) fn sigma_obs(a: &Args, model: &kernels::params::ObsModel) -> f32 {
+    a.sigma_obs.unwrap_or_else(|| default_sigma_obs(model))
 }

@@ -28,9 +28,26 @@ use kernels::robust::{likelihood, MAX_TABLE_LEN};
 use kernels::tof::{tof_beams, TofConfig, ZoneSelection};
 use kernels::variant::Variant;
 
-/// sigma_obs used by default, metres: the best of a sweep on the standard sequences with
-/// 8 beams per sensor, annealed 3,10 (see the `localize` command doc and the README).
+/// sigma_obs used by default with the Gaussian model (Eq. 1), metres: the best of a sweep on the
+/// standard sequences with 8 beams per sensor, annealed 3,10 (see the `localize` command doc and
+/// the README).
 pub const DEFAULT_SIGMA_OBS: f32 = 0.35;
+
+/// sigma_obs used by default with the robust model, metres. Its uniform term caps what a beam no
+/// pose explains costs, so a sharper hit term is affordable: measured on the fitted simulator at
+/// 4,096 particles, both sensors, 108 runs per variant (`mclsim localize --particles 4096
+/// --obs-model robust --seeds 1-18 --sigma-obs S`), 0.25 m gives an ATE RMSE of 0.076 m and
+/// 97-99 % success without wrong targets, 0.078 m and 95-99 % with 2 % of them and a yaw drift of
+/// 0.3 deg/s, where 0.35 m gives 0.101 and 0.103 m at 95-99 % (the README has the sweep).
+pub const DEFAULT_SIGMA_OBS_ROBUST: f32 = 0.25;
+
+/// The default sigma_obs of an observation model, metres.
+pub fn default_sigma_obs(model: &kernels::params::ObsModel) -> f32 {
+    match model {
+        kernels::params::ObsModel::Gaussian => DEFAULT_SIGMA_OBS,
+        kernels::params::ObsModel::Robust(_) => DEFAULT_SIGMA_OBS_ROBUST,
+    }
+}
 
 /// A map prepared for localization: its distance maps in f32 and u8 and its free cells.
 pub struct World {

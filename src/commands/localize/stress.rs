@@ -77,6 +77,7 @@ pub(super) fn main(
             set: RATES.iter().position(|&r| r == k.rate).unwrap_or(0),
             params: MclParams {
                 obs_model: k.model,
+                sigma_obs: super::sigma_obs(a, &k.model),
                 ..params
             },
             label: format!(
@@ -100,6 +101,7 @@ pub(super) fn main(
             .map(|(k, s)| {
                 let c = k.config;
                 json!({"tof_outliers": k.rate, "obs_model": k.model.name(),
+                       "sigma_obs": super::sigma_obs(a, &k.model),
                        "recovery": super::recovery_name(&params.recovery),
                        "particles": c.particles, "variant": c.variant.name(),
                        "sensors": c.sensors, "beams_per_sensor": c.beams,
@@ -142,10 +144,11 @@ pub(super) fn main(
 
 fn print_table(a: &Args, seqs: usize, elapsed: f64, keys: &[Key], summaries: &[Summary]) {
     println!(
-        "stress: wrong-target readings x observation models, {} sequences x {} seeds, sigma_obs {} m, native kernels ({:.1} s)",
+        "stress: wrong-target readings x observation models, {} sequences x {} seeds, sigma_obs {} m (gaussian) and {} m (robust), native kernels ({:.1} s)",
         seqs,
         a.seeds.len(),
-        a.sigma_obs,
+        super::sigma_obs(a, &ObsModel::Gaussian),
+        super::sigma_obs(a, &ObsModel::ROBUST),
         elapsed
     );
     println!(
