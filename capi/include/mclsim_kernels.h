@@ -28,6 +28,11 @@
 // The plan's particle count differs from the set's, or exceeds the kernels' maximum.
 #define MCL_ERR_PLAN -5
 
+// A parameter is out of its range: a robust model's sigma or uniform density that is not
+// positive and finite, a table spec or model for the other map kind (its `lo`), or recovery
+// factors other than 0 < alpha_slow < alpha_fast <= 1 (or both 0: off).
+#define MCL_ERR_PARAM -6
+
 // Structure of arrays: four arrays x, y, yaw, w of `n` values.
 #define MCL_LAYOUT_SOA 0
 
@@ -37,6 +42,13 @@
 // Particles per reduction block (`kernels::partition::BLOCK`).
 #define MCL_BLOCK 16
 
+// Entries of the robust model's table for a u8 map (variants fp32qm, fp16qm).
+#define MCL_ROBUST_TABLE_LEN_U8 256
+
+// Entries of the robust model's table for an f32 map (variant fp32;
+// `kernels::robust::MAX_TABLE_LEN`, the largest table).
+#define MCL_ROBUST_TABLE_LEN_F32 1025
+
 // A half-open range [start, end) of particles, blocks or slots.
 typedef struct MclRange {
   // First index.
@@ -44,6 +56,24 @@ typedef struct MclRange {
   // One past the last index.
   uint32_t end;
 } MclRange;
+
+// The recovery's smoothing factors (`kernels::recovery::Recovery`): 0 < alpha_slow <
+// alpha_fast <= 1 (AMCL: 0.001 and 0.1), or both 0 (off: nothing runs).
+typedef struct MclRecovery {
+  // alpha_slow: smoothing of the long-term average.
+  float alpha_slow;
+  // alpha_fast: smoothing of the short-term average.
+  float alpha_fast;
+} MclRecovery;
+
+// The long- and short-term averages of the mean weight, carried from update to update
+// (`kernels::recovery::Averages`; both 0 at the start).
+typedef struct MclAverages {
+  // Long-term average.
+  float w_slow;
+  // Short-term average.
+  float w_fast;
+} MclAverages;
 
 // One fp32 particle (variants fp32, fp32qm) in the array-of-structures layout.
 typedef struct MclRecordF32 {
@@ -86,15 +116,45 @@ typedef struct MclRngKey {
   uint32_t step;
 } MclRngKey;
 
-// A planar pose: metres, radians.
-typedef struct MclPose {
-  // x, metres.
-  float x;
-  // y, metres.
-  float y;
-  // Yaw, radians.
-  float yaw;
-} MclPose;
+// Size, resolution and placement of a grid (ROS map convention, row-major cells).
+typedef struct MclGridGeometry {
+  // Cells per row.
+  uint32_t width;
+  // Rows.
+  uint32_t height;
+  // Metres per cell side.
+  float resolution;
+  // World x of the outer corner of cell (0, 0), metres.
+  float origin_x;
+  // World y of the outer corner of cell (0, 0), metres.
+  float origin_y;
+} MclGridGeometry;
+
+// A distance map with f32 cells (variant fp32): `n_cells` = width * height + 1 cells, the
+// grid row-major, then the sentinel cell holding `r_max`.
+typedef struct MclMapF32 {
+  // The grid.
+  struct MclGridGeometry geometry;
+  // Truncation distance, metres.
+  float r_max;
+  // The cells.
+  const float *cells;
+  // Number of cells, sentinel included.
+  uint32_t n_cells;
+} MclMapF32;
+
+// A distance map with u8 cells quantized over [0, r_max] (variants fp32qm, fp16qm); fields as
+// [`MclMapF32`].
+typedef struct MclMapU8 {
+  // The grid.
+  struct MclGridGeometry geometry;
+  // Truncation distance, metres.
+  float r_max;
+  // The cells.
+  const uint8_t *cells;
+  // Number of cells, sentinel included.
+  uint32_t n_cells;
+} MclMapU8;
 
 // One fp16 particle (variant fp16qm): IEEE binary16 bit patterns.
 typedef struct MclRecordF16 {
@@ -127,61 +187,39 @@ typedef struct MclParticlesF16 {
   uint16_t *w;
 } MclParticlesF16;
 
-// Size, resolution and placement of a grid (ROS map convention, row-major cells).
-typedef struct MclGridGeometry {
-  // Cells per row.
-  uint32_t width;
-  // Rows.
-  uint32_t height;
-  // Metres per cell side.
-  float resolution;
-  // World x of the outer corner of cell (0, 0), metres.
-  float origin_x;
-  // World y of the outer corner of cell (0, 0), metres.
-  float origin_y;
-} MclGridGeometry;
+// The robust observation model's mixture weights (`kernels::robust::RobustParams`; the
+// defaults, [`mcl_robust_params_default`]: z_hit 0.2, z_rand 0.8, range 4 m).
+typedef struct MclRobustParams {
+  // Weight of the Gaussian hit term (AMCL's `laser_z_hit`), positive.
+  float z_hit;
+  // Weight of the uniform term (AMCL's `laser_z_rand`), positive.
+  float z_rand;
+  // The range the uniform term spreads over, z_max, metres.
+  float range;
+} MclRobustParams;
 
-// A distance map with f32 cells (variant fp32): `n_cells` = width * height + 1 cells, the
-// grid row-major, then the sentinel cell holding `r_max`.
-typedef struct MclMapF32 {
-  // The grid.
-  struct MclGridGeometry geometry;
-  // Truncation distance, metres.
+// What the robust model's table of one sigma and one map kind is computed from
+// (`kernels::robust::TableSpec`): written by [`mcl_robust_table_spec_fp32`] or
+// [`mcl_robust_table_spec_u8`], read by the fills and copied into an [`MclRobustTableModel`];
+// the caller does not change it.
+typedef struct MclRobustTableSpec {
+  // sigma of this update, metres.
+  float sigma;
+  // r: the uniform term relative to the Gaussian's peak.
+  float ratio;
+  // The map's truncation, metres.
   float r_max;
-  // The cells.
-  const float *cells;
-  // Number of cells, sentinel included.
-  uint32_t n_cells;
-} MclMapF32;
-
-// The observation model's constants for one map ([`mcl_observation_model_fp32`] & co).
-typedef struct MclObservationModel {
-  // sigma_obs, metres.
-  float sigma_obs;
-  // (metres^2 per accumulator unit) / (2 sigma_obs^2).
-  float scale;
-} MclObservationModel;
-
-// A distance map with u8 cells quantized over [0, r_max] (variants fp32qm, fp16qm); fields as
-// [`MclMapF32`].
-typedef struct MclMapU8 {
-  // The grid.
-  struct MclGridGeometry geometry;
-  // Truncation distance, metres.
-  float r_max;
-  // The cells.
-  const uint8_t *cells;
-  // Number of cells, sentinel included.
-  uint32_t n_cells;
-} MclMapU8;
-
-// A beam end point in the drone frame, metres.
-typedef struct MclBeam {
-  // Forward, metres.
-  float x;
-  // Leftward, metres.
-  float y;
-} MclBeam;
+  // Index base of the map's cell type (0 for u8 cells).
+  uint32_t lo;
+  // 1 / (2 sigma^2).
+  float inv_two_sigma2;
+  // ln(1 + r): the term of a perfect beam.
+  float peak;
+  // Table units per nat.
+  float unit;
+  // Nats per table unit (1 / unit).
+  float nats_per_unit;
+} MclRobustTableSpec;
 
 // A beam end point in the drone frame in grid cells (metres / resolution), what the
 // observation consumes ([`mcl_to_grid_beams`]).
@@ -191,6 +229,47 @@ typedef struct MclGridBeam {
   // Leftward, cells.
   float y;
 } MclGridBeam;
+
+// A built table and its scales: the robust model of one update
+// (`kernels::robust::TableModel`). `table` points to `table_len` entries, at least
+// [`MCL_ROBUST_TABLE_LEN_F32`] for an f32 map and [`MCL_ROBUST_TABLE_LEN_U8`] for a u8 map, all
+// filled from one spec; `lo` and `nats_per_unit` are that spec's.
+typedef struct MclRobustTableModel {
+  // The entries.
+  const uint8_t *table;
+  // Number of entries `table` holds.
+  uint32_t table_len;
+  // Index base ([`MclRobustTableSpec::lo`]).
+  uint32_t lo;
+  // Nats per table unit ([`MclRobustTableSpec::nats_per_unit`]).
+  float nats_per_unit;
+} MclRobustTableModel;
+
+// A planar pose: metres, radians.
+typedef struct MclPose {
+  // x, metres.
+  float x;
+  // y, metres.
+  float y;
+  // Yaw, radians.
+  float yaw;
+} MclPose;
+
+// The observation model's constants for one map ([`mcl_observation_model_fp32`] & co).
+typedef struct MclObservationModel {
+  // sigma_obs, metres.
+  float sigma_obs;
+  // (metres^2 per accumulator unit) / (2 sigma_obs^2).
+  float scale;
+} MclObservationModel;
+
+// A beam end point in the drone frame, metres.
+typedef struct MclBeam {
+  // Forward, metres.
+  float x;
+  // Leftward, metres.
+  float y;
+} MclBeam;
 
 // The odometry increment since the last update, in the frame of the earlier pose.
 typedef struct MclOdomIncrement {
@@ -257,6 +336,163 @@ struct MclRange mcl_core_blocks(uint32_t n_blocks, uint32_t core, uint32_t cores
 // An even share of `len` items (resampled slots) for core `core` of `cores` (empty if
 // core >= cores).
 struct MclRange mcl_core_share(uint32_t len, uint32_t core, uint32_t cores);
+
+// Update the averages `averages` with the mean weight `w_avg` of this update (`plan.total /
+// plan.n`, as `kernels::driver` computes it) under the factors `recovery`, and write
+// p_inject, the probability with which [`mcl_recovery_inject_fp32`] & co replace each slot,
+// to `p_inject` (0 with recovery off or a `w_avg` that is not finite; after an update that
+// injects, the averages are reset to 0, as AMCL does). One core per update. Callers that
+// anneal sigma_obs pass factors of 0 for the annealed updates (`kernels::recovery` explains
+// why). [`MCL_ERR_PARAM`] (nothing written) unless 0 < alpha_slow < alpha_fast <= 1 or both
+// are 0.
+//
+// # Safety
+// `recovery` is valid; `averages` and `p_inject` are writable and nobody else accesses them
+// during the call.
+int32_t mcl_recovery_update(const struct MclRecovery *recovery,
+                            struct MclAverages *averages,
+                            float w_avg,
+                            float *p_inject);
+
+// Recovery injection, fp32: each destination slot j in [slot_begin, slot_end) of `back` (the
+// resampled set, after the draw) becomes, with probability `p_inject`
+// ([`mcl_recovery_update`]), a pose drawn uniformly over the free space of `map`, weight 1
+// (random draws keyed by j and `key`, so any split of the slots among cores gives the same
+// bits; the driver's split is `mcl_core_share(n, k, cores)`). Nothing changes for
+// `p_inject` <= 0.
+//
+// # Safety
+// As [`mcl_motion_fp32`], for those slots of `back`; the map's cells are not written during
+// the call.
+int32_t mcl_recovery_inject_fp32(const struct MclParticlesF32 *back,
+                                 uint32_t slot_begin,
+                                 uint32_t slot_end,
+                                 float p_inject,
+                                 struct MclRngKey key,
+                                 const struct MclMapF32 *map);
+
+// Recovery injection, fp32qm (u8 map); as [`mcl_recovery_inject_fp32`].
+//
+// # Safety
+// As [`mcl_recovery_inject_fp32`].
+int32_t mcl_recovery_inject_fp32qm(const struct MclParticlesF32 *back,
+                                   uint32_t slot_begin,
+                                   uint32_t slot_end,
+                                   float p_inject,
+                                   struct MclRngKey key,
+                                   const struct MclMapU8 *map);
+
+// Recovery injection, fp16qm (f16 particles, u8 map); as [`mcl_recovery_inject_fp32`].
+//
+// # Safety
+// As [`mcl_recovery_inject_fp32`].
+int32_t mcl_recovery_inject_fp16qm(const struct MclParticlesF16 *back,
+                                   uint32_t slot_begin,
+                                   uint32_t slot_end,
+                                   float p_inject,
+                                   struct MclRngKey key,
+                                   const struct MclMapU8 *map);
+
+// The default mixture (`kernels::robust::RobustParams::default`): z_hit 0.2, z_rand 0.8,
+// range 4 m.
+struct MclRobustParams mcl_robust_params_default(void);
+
+// The uniform term's density relative to the hit weight, z_rand / (z_hit range), per metre
+// (`kernels::robust::RobustParams::rand_density`): what the table specs take.
+float mcl_robust_rand_density(struct MclRobustParams params);
+
+// The spec of the robust model's table for `sigma` (metres) and the uniform density
+// `rand_density` ([`mcl_robust_rand_density`]) on an f32 map (variant fp32), into `out`.
+// [`MCL_ERR_PARAM`] if sigma or the density is not positive and finite. One core, once per
+// sigma (every value is a pure function of the arguments).
+//
+// # Safety
+// `map` is valid (its cells too), `out` writable.
+int32_t mcl_robust_table_spec_fp32(float sigma,
+                                   float rand_density,
+                                   const struct MclMapF32 *map,
+                                   struct MclRobustTableSpec *out);
+
+// The spec of the robust model's table on a u8 map (variants fp32qm, fp16qm); as
+// [`mcl_robust_table_spec_fp32`].
+//
+// # Safety
+// As [`mcl_robust_table_spec_fp32`].
+int32_t mcl_robust_table_spec_u8(float sigma,
+                                 float rand_density,
+                                 const struct MclMapU8 *map,
+                                 struct MclRobustTableSpec *out);
+
+// Fill the entries [begin, end) of the f32 map's table (variant fp32) from `spec` (built by
+// [`mcl_robust_table_spec_fp32`]) into `table[begin..end]`; `table` has `table_len`, at least
+// [`MCL_ROBUST_TABLE_LEN_F32`], entries and only this call's are written, so cores may fill
+// their ranges at the same time (`mcl_core_share(MCL_ROBUST_TABLE_LEN_F32, k, cores)`): any
+// split gives the same table. [`MCL_ERR_LENGTH`] for a range beyond the table or a short
+// table, [`MCL_ERR_PARAM`] for a spec of a u8 map.
+//
+// # Safety
+// `spec` is valid, `table` holds `table_len` bytes; no other call accesses those entries
+// during the call.
+int32_t mcl_robust_table_fill_fp32(const struct MclRobustTableSpec *spec,
+                                   uint32_t begin,
+                                   uint32_t end,
+                                   uint8_t *table,
+                                   uint32_t table_len);
+
+// Fill the entries [begin, end) of the u8 map's table (variants fp32qm, fp16qm; `table_len`
+// at least [`MCL_ROBUST_TABLE_LEN_U8`], the spec from [`mcl_robust_table_spec_u8`]); as
+// [`mcl_robust_table_fill_fp32`].
+//
+// # Safety
+// As [`mcl_robust_table_fill_fp32`].
+int32_t mcl_robust_table_fill_u8(const struct MclRobustTableSpec *spec,
+                                 uint32_t begin,
+                                 uint32_t end,
+                                 uint8_t *table,
+                                 uint32_t table_len);
+
+// Observation with the robust model, fp32: multiply the weights of particles [begin, end) by
+// their likelihood under the table `model` (filled entirely, [`MCL_ROBUST_TABLE_LEN_F32`]
+// entries) given the `n_beams` beams (grid units) on `map`. [`MCL_ERR_LENGTH`] for a table
+// shorter than that, [`MCL_ERR_PARAM`] if the model's `lo` is not the one of this map (a
+// table for another map or map kind).
+//
+// # Safety
+// As [`mcl_observation_fp32`]; the model's table holds `table_len` entries nobody writes
+// during the call.
+int32_t mcl_observation_robust_fp32(const struct MclParticlesF32 *set,
+                                    uint32_t begin,
+                                    uint32_t end,
+                                    const struct MclMapF32 *map,
+                                    const struct MclGridBeam *beams,
+                                    uint32_t n_beams,
+                                    const struct MclRobustTableModel *model);
+
+// Observation with the robust model, fp32qm (u8 map, a table of [`MCL_ROBUST_TABLE_LEN_U8`]
+// entries); as [`mcl_observation_robust_fp32`].
+//
+// # Safety
+// As [`mcl_observation_robust_fp32`].
+int32_t mcl_observation_robust_fp32qm(const struct MclParticlesF32 *set,
+                                      uint32_t begin,
+                                      uint32_t end,
+                                      const struct MclMapU8 *map,
+                                      const struct MclGridBeam *beams,
+                                      uint32_t n_beams,
+                                      const struct MclRobustTableModel *model);
+
+// Observation with the robust model, fp16qm (f16 particles, u8 map, a table of
+// [`MCL_ROBUST_TABLE_LEN_U8`] entries); as [`mcl_observation_robust_fp32`].
+//
+// # Safety
+// As [`mcl_observation_robust_fp32`].
+int32_t mcl_observation_robust_fp16qm(const struct MclParticlesF16 *set,
+                                      uint32_t begin,
+                                      uint32_t end,
+                                      const struct MclMapU8 *map,
+                                      const struct MclGridBeam *beams,
+                                      uint32_t n_beams,
+                                      const struct MclRobustTableModel *model);
 
 // Initial set, fp32: particles [begin, end) drawn from a Gaussian around `mean`, weight 1.
 //

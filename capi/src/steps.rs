@@ -49,13 +49,7 @@ pub(crate) unsafe fn observation<S: CSet, M: CMap>(
         sigma_obs: model.sigma_obs,
         scale: model.scale,
     };
-    let beams: &[GridBeam] = if n_beams == 0 {
-        &[]
-    } else if beams.is_null() {
-        return Err(MCL_ERR_NULL);
-    } else {
-        from_raw_parts(beams.cast(), n_beams as usize)
-    };
+    let beams = beams_ref(beams, n_beams)?;
     with_window!(s, r, |w| kernels::observation::weigh(
         &mut w, &map, beams, &model
     ));
@@ -226,5 +220,79 @@ pub(crate) unsafe fn observation_model<M: CMap>(
         sigma_obs: m.sigma_obs,
         scale: m.scale,
     };
+    Ok(())
+}
+
+pub(crate) unsafe fn observation_robust<S: CSet, M: CMap>(
+    set: *const S,
+    begin: u32,
+    end: u32,
+    map: *const M,
+    beams: *const MclGridBeam,
+    n_beams: u32,
+    model: *const MclRobustTableModel,
+) -> Result<(), i32> {
+    let s = set_ref(set)?;
+    let r = check_range(begin, end, s.n())?;
+    let map = map_view(map)?;
+    let model = table_model::<M::C>(model, map.r_max())?;
+    let beams = beams_ref(beams, n_beams)?;
+    with_window!(s, r, |w| kernels::robust::weigh(
+        &mut w, &map, beams, &model
+    ));
+    Ok(())
+}
+
+pub(crate) unsafe fn robust_table_spec<M: CMap>(
+    sigma: f32,
+    rand_density: f32,
+    map: *const M,
+    out: *mut MclRobustTableSpec,
+) -> Result<(), i32> {
+    let map = map_view(map)?;
+    let out = out.as_mut().ok_or(MCL_ERR_NULL)?;
+    let positive = |v: f32| v > 0.0 && v.is_finite();
+    if !positive(sigma) || !positive(rand_density) {
+        return Err(MCL_ERR_PARAM);
+    }
+    *out = TableSpec::new(sigma, rand_density, &map).into();
+    Ok(())
+}
+
+pub(crate) unsafe fn robust_table_fill<C: TableCell>(
+    spec: *const MclRobustTableSpec,
+    begin: u32,
+    end: u32,
+    table: *mut u8,
+    table_len: u32,
+) -> Result<(), i32> {
+    let spec = TableSpec::from(spec.as_ref().ok_or(MCL_ERR_NULL)?);
+    table_len_ok::<C>(table, table_len)?;
+    let r = check_range(begin, end, C::TABLE_LEN)?;
+    if spec.lo != C::index_base(spec.r_max) {
+        return Err(MCL_ERR_PARAM);
+    }
+    // Only this call's entries: other cores fill theirs at the same time.
+    let out = from_raw_parts_mut(table.add(r.start), r.len());
+    kernels::robust::fill::<C>(&spec, r.start, out);
+    Ok(())
+}
+
+pub(crate) unsafe fn recovery_inject<S: CSet, M: CMap>(
+    set: *const S,
+    slot_begin: u32,
+    slot_end: u32,
+    p_inject: f32,
+    key: MclRngKey,
+    map: *const M,
+) -> Result<(), i32> {
+    let s = set_ref(set)?;
+    let r = check_range(slot_begin, slot_end, s.n())?;
+    let map = map_view(map)?;
+    let rng = step_rng(key);
+    let first = r.start;
+    with_window!(s, r, |w| kernels::recovery::inject(
+        &mut w, first, p_inject, &rng, &map
+    ));
     Ok(())
 }

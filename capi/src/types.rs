@@ -1,5 +1,5 @@
-//! The `#[repr(C)]` structures of the ABI (particle sets, maps, parameters, plan, pose sums)
-//! and the compile-time checks that let arrays of them be reinterpreted as the kernels' types.
+//! The `#[repr(C)]` structures of the ABI (particle sets, maps, parameters, plan, pose sums,
+//! the robust model's table and the recovery's state) and the compile-time checks that let arrays of them be reinterpreted as the kernels' types.
 
 use super::*;
 
@@ -258,6 +258,122 @@ pub struct MclPoseSums {
     pub wsin: f32,
     /// Sum of w cos(yaw).
     pub wcos: f32,
+}
+
+/// The robust observation model's mixture weights (`kernels::robust::RobustParams`; the
+/// defaults, [`mcl_robust_params_default`]: z_hit 0.2, z_rand 0.8, range 4 m).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct MclRobustParams {
+    /// Weight of the Gaussian hit term (AMCL's `laser_z_hit`), positive.
+    pub z_hit: f32,
+    /// Weight of the uniform term (AMCL's `laser_z_rand`), positive.
+    pub z_rand: f32,
+    /// The range the uniform term spreads over, z_max, metres.
+    pub range: f32,
+}
+
+/// What the robust model's table of one sigma and one map kind is computed from
+/// (`kernels::robust::TableSpec`): written by [`mcl_robust_table_spec_fp32`] or
+/// [`mcl_robust_table_spec_u8`], read by the fills and copied into an [`MclRobustTableModel`];
+/// the caller does not change it.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct MclRobustTableSpec {
+    /// sigma of this update, metres.
+    pub sigma: f32,
+    /// r: the uniform term relative to the Gaussian's peak.
+    pub ratio: f32,
+    /// The map's truncation, metres.
+    pub r_max: f32,
+    /// Index base of the map's cell type (0 for u8 cells).
+    pub lo: u32,
+    /// 1 / (2 sigma^2).
+    pub inv_two_sigma2: f32,
+    /// ln(1 + r): the term of a perfect beam.
+    pub peak: f32,
+    /// Table units per nat.
+    pub unit: f32,
+    /// Nats per table unit (1 / unit).
+    pub nats_per_unit: f32,
+}
+
+impl From<TableSpec> for MclRobustTableSpec {
+    fn from(s: TableSpec) -> Self {
+        MclRobustTableSpec {
+            sigma: s.sigma,
+            ratio: s.ratio,
+            r_max: s.r_max,
+            lo: s.lo,
+            inv_two_sigma2: s.inv_two_sigma2,
+            peak: s.peak,
+            unit: s.unit,
+            nats_per_unit: s.nats_per_unit,
+        }
+    }
+}
+
+impl From<&MclRobustTableSpec> for TableSpec {
+    fn from(s: &MclRobustTableSpec) -> Self {
+        TableSpec {
+            sigma: s.sigma,
+            ratio: s.ratio,
+            r_max: s.r_max,
+            lo: s.lo,
+            inv_two_sigma2: s.inv_two_sigma2,
+            peak: s.peak,
+            unit: s.unit,
+            nats_per_unit: s.nats_per_unit,
+        }
+    }
+}
+
+/// A built table and its scales: the robust model of one update
+/// (`kernels::robust::TableModel`). `table` points to `table_len` entries, at least
+/// [`MCL_ROBUST_TABLE_LEN_F32`] for an f32 map and [`MCL_ROBUST_TABLE_LEN_U8`] for a u8 map, all
+/// filled from one spec; `lo` and `nats_per_unit` are that spec's.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct MclRobustTableModel {
+    /// The entries.
+    pub table: *const u8,
+    /// Number of entries `table` holds.
+    pub table_len: u32,
+    /// Index base ([`MclRobustTableSpec::lo`]).
+    pub lo: u32,
+    /// Nats per table unit ([`MclRobustTableSpec::nats_per_unit`]).
+    pub nats_per_unit: f32,
+}
+
+/// The recovery's smoothing factors (`kernels::recovery::Recovery`): 0 < alpha_slow <
+/// alpha_fast <= 1 (AMCL: 0.001 and 0.1), or both 0 (off: nothing runs).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct MclRecovery {
+    /// alpha_slow: smoothing of the long-term average.
+    pub alpha_slow: f32,
+    /// alpha_fast: smoothing of the short-term average.
+    pub alpha_fast: f32,
+}
+
+/// The long- and short-term averages of the mean weight, carried from update to update
+/// (`kernels::recovery::Averages`; both 0 at the start).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct MclAverages {
+    /// Long-term average.
+    pub w_slow: f32,
+    /// Short-term average.
+    pub w_fast: f32,
+}
+
+impl From<Averages> for MclAverages {
+    fn from(a: Averages) -> Self {
+        MclAverages {
+            w_slow: a.w_slow,
+            w_fast: a.w_fast,
+        }
+    }
 }
 
 // The C structures passed as arrays are reinterpreted as the kernels' types; these checks make

@@ -1,5 +1,5 @@
 //! Internal: the kernels' views over the C structures, checked once per call (null pointers,
-//! ranges, layouts, maps).
+//! ranges, layouts, maps, tables, recovery factors).
 
 use super::*;
 
@@ -247,4 +247,69 @@ pub(crate) unsafe fn prefix_ref<'a>(p: *const f32, len: u32, n: usize) -> Result
         return Err(MCL_ERR_LENGTH);
     }
     Ok(from_raw_parts(p, len as usize))
+}
+
+/// The `n` grid beams behind `p`, checked (none for `n` = 0, whatever `p`).
+///
+/// # Safety
+/// `p` is null or points to `n` beams nobody writes during the call.
+pub(crate) unsafe fn beams_ref<'a>(p: *const MclGridBeam, n: u32) -> Result<&'a [GridBeam], i32> {
+    if n == 0 {
+        Ok(&[])
+    } else if p.is_null() {
+        Err(MCL_ERR_NULL)
+    } else {
+        Ok(from_raw_parts(p.cast(), n as usize))
+    }
+}
+
+/// The table of cells `C` behind `p` (`len` entries), checked: not null, at least
+/// `C::TABLE_LEN` entries.
+///
+/// # Safety
+/// `p` is null or points to `len` bytes.
+pub(crate) unsafe fn table_len_ok<C: TableCell>(p: *const u8, len: u32) -> Result<(), i32> {
+    if p.is_null() {
+        Err(MCL_ERR_NULL)
+    } else if (len as usize) < C::TABLE_LEN {
+        Err(MCL_ERR_LENGTH)
+    } else {
+        Ok(())
+    }
+}
+
+/// The kernels' table model of the C model `p` for cells `C` of a map truncated at `r_max`,
+/// checked: the table (see [`table_len_ok`]) and its index base, which must be the one of that
+/// map and cell type (any other base could index beyond the table).
+///
+/// # Safety
+/// `p` is null or valid, its table holds `table_len` entries nobody writes during the call.
+pub(crate) unsafe fn table_model<'a, C: TableCell>(
+    p: *const MclRobustTableModel,
+    r_max: f32,
+) -> Result<TableModel<'a>, i32> {
+    let m = p.as_ref().ok_or(MCL_ERR_NULL)?;
+    table_len_ok::<C>(m.table, m.table_len)?;
+    if m.lo != C::index_base(r_max) {
+        return Err(MCL_ERR_PARAM);
+    }
+    Ok(TableModel {
+        table: from_raw_parts(m.table, C::TABLE_LEN),
+        lo: m.lo,
+        nats_per_unit: m.nats_per_unit,
+    })
+}
+
+/// The kernels' recovery factors of `r`, checked: 0 < alpha_slow < alpha_fast <= 1, or both 0.
+pub(crate) fn recovery_of(r: &MclRecovery) -> Result<Recovery, i32> {
+    let (s, f) = (r.alpha_slow, r.alpha_fast);
+    let off = s == 0.0 && f == 0.0;
+    if off || (0.0 < s && s < f && f <= 1.0) {
+        Ok(Recovery {
+            alpha_slow: s,
+            alpha_fast: f,
+        })
+    } else {
+        Err(MCL_ERR_PARAM)
+    }
 }
