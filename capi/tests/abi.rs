@@ -1,52 +1,27 @@
 //! The C ABI gives the same bits as `kernels::driver`: three updates of a small scenario run
 //! through the `extern "C"` functions as 8 cores would call them (in turn, on the host), for
 //! every variant, both layouts and both draw splits, against `driver::run_step` on the same
-//! inputs. And the boundary checks: null pointers, bad ranges, bad lengths, bad layout.
+//! inputs; and five updates with the robust observation model (its table built through the C
+//! functions, split among the cores) and recovery on. And the boundary checks: null pointers,
+//! bad ranges, bad lengths, bad layout.
 
 use core::ptr::{null, null_mut};
 
 use kernels::driver::{run_step, DrawSplit, StepInput, StepScratch};
 use kernels::fp16::F16;
-use kernels::map::{DistanceCell, DistanceMap, GridGeometry, OccupancyGrid, FREE, OCCUPIED};
+use kernels::map::{DistanceCell, DistanceMap};
 use kernels::motion::{MotionNoise, OdomIncrement};
-use kernels::observation::{to_grid_beams, Beam, GridBeam, ObservationModel};
-use kernels::particles::{AosBuffers, DoubleBuffer, ParticleRead, Pose, Real, Record};
+use kernels::observation::{to_grid_beams, GridBeam, ObservationModel};
+use kernels::particles::{AosBuffers, DoubleBuffer, ParticleRead, Real};
 use kernels::partition::block_count;
 use kernels::pose::PoseSums;
+use kernels::recovery::{Averages, Recovery};
 use kernels::rng::Rng;
+use kernels::robust::{fill, Likelihood, RobustParams, TableModel, TableSpec};
 use mclsim_kernels_capi::*;
 
-const N: usize = 200; // not a multiple of the block, nor of 8 cores' share
-const CORES: u32 = 8;
-const SEED: u32 = 7;
-
-fn grid() -> (GridGeometry, Vec<u8>) {
-    let (w, h) = (30usize, 24usize);
-    let mut c = vec![FREE; w * h];
-    for j in 0..h {
-        for i in 0..w {
-            if i == 0 || j == 0 || i == w - 1 || j == h - 1 || (i == 12 && j < 15) {
-                c[j * w + i] = OCCUPIED;
-            }
-        }
-    }
-    (
-        GridGeometry::new(w as u32, h as u32, 0.05, 0.0, 0.0).unwrap(),
-        c,
-    )
-}
-
-fn beams() -> Vec<Beam> {
-    (0..12)
-        .map(|k| Beam::from_polar(0.03, 0.0, -0.5 + 0.09 * k as f32, 0.3 + 0.02 * k as f32))
-        .collect()
-}
-
-const INC: OdomIncrement = OdomIncrement {
-    forward: 0.04,
-    lateral: 0.01,
-    rotation: 0.05,
-};
+mod common;
+use common::*;
 
 /// The per-variant C functions.
 struct Abi<S, M> {
@@ -73,105 +48,90 @@ struct Abi<S, M> {
     by_source:
         unsafe extern "C" fn(*const S, *const S, *const MclPlan, *const f32, u32, u32, u32) -> i32,
     pose_sums: unsafe extern "C" fn(*const S, u32, u32, *mut MclPoseSums, u32) -> i32,
+    observation_robust: unsafe extern "C" fn(
+        *const S,
+        u32,
+        u32,
+        *const M,
+        *const MclGridBeam,
+        u32,
+        *const MclRobustTableModel,
+    ) -> i32,
+    table_spec: unsafe extern "C" fn(f32, f32, *const M, *mut MclRobustTableSpec) -> i32,
+    table_fill: unsafe extern "C" fn(*const MclRobustTableSpec, u32, u32, *mut u8, u32) -> i32,
+    table_len: u32,
+    inject: unsafe extern "C" fn(*const S, u32, u32, f32, MclRngKey, *const M) -> i32,
 }
 
-/// Storage of one variant's two particle sets in one layout, and the C views of them.
-trait Sets<E: Real> {
-    type C;
-    fn view(&mut self, set: usize, layout: u32) -> Self::C;
+/// The observation model of a run: Eq. 1 with recovery off, or the robust model's table (sigma
+/// [`ROBUST_SIGMA`], the default mixture) with recovery [`ALPHAS`].
+#[derive(Clone, Copy)]
+enum Model {
+    Gaussian(MclObservationModel),
+    Robust,
 }
 
-struct Store<E> {
-    records: [Vec<Record<E>>; 2],
-    arrays: [[Vec<E>; 4]; 2],
-}
+const ROBUST_SIGMA: f32 = 0.35;
+/// The odometry of update 4 of the robust runs: a jump the beams do not follow (a kidnapping),
+/// so the mean weight falls and the recovery injects.
+const KIDNAP: OdomIncrement = OdomIncrement {
+    forward: 0.1,
+    lateral: 0.5,
+    rotation: 1.0,
+};
+/// alpha_fast large enough that the fall injects at once.
+const ALPHAS: MclRecovery = MclRecovery {
+    alpha_slow: 0.001,
+    alpha_fast: 0.5,
+};
 
-impl<E: Real> Store<E> {
-    fn new(init: &[Record<E>]) -> Self {
-        let col = |f: fn(&Record<E>) -> E| init.iter().map(f).collect::<Vec<E>>();
-        let a = [col(|r| r.x), col(|r| r.y), col(|r| r.yaw), col(|r| r.w)];
-        Store {
-            records: [init.to_vec(), init.to_vec()],
-            arrays: [a.clone(), a],
-        }
-    }
-    fn record(&self, set: usize, layout: u32, i: usize) -> Record<E> {
-        if layout == MCL_LAYOUT_AOS {
-            self.records[set][i]
-        } else {
-            let a = &self.arrays[set];
-            Record {
-                x: a[0][i],
-                y: a[1][i],
-                yaw: a[2][i],
-                w: a[3][i],
-            }
-        }
-    }
-}
-
-impl Sets<f32> for Store<f32> {
-    type C = MclParticlesF32;
-    fn view(&mut self, set: usize, layout: u32) -> MclParticlesF32 {
-        let [x, y, yaw, w] = &mut self.arrays[set];
-        MclParticlesF32 {
-            layout,
-            n: N as u32,
-            records: self.records[set].as_mut_ptr().cast(),
-            x: x.as_mut_ptr(),
-            y: y.as_mut_ptr(),
-            yaw: yaw.as_mut_ptr(),
-            w: w.as_mut_ptr(),
-        }
-    }
-}
-
-impl Sets<F16> for Store<F16> {
-    type C = MclParticlesF16;
-    fn view(&mut self, set: usize, layout: u32) -> MclParticlesF16 {
-        let [x, y, yaw, w] = &mut self.arrays[set];
-        MclParticlesF16 {
-            layout,
-            n: N as u32,
-            records: self.records[set].as_mut_ptr().cast(),
-            x: x.as_mut_ptr().cast(),
-            y: y.as_mut_ptr().cast(),
-            yaw: yaw.as_mut_ptr().cast(),
-            w: w.as_mut_ptr().cast(),
-        }
-    }
-}
-
-fn initial<E: Real>() -> Vec<Record<E>> {
-    let rng = Rng::new(SEED).step(0);
-    let mut recs = vec![Record::<E>::default(); N];
-    kernels::init::gaussian(
-        &mut kernels::particles::AosMut(&mut recs),
-        0,
-        &rng,
-        Pose {
-            x: 0.8,
-            y: 0.6,
-            yaw: 0.3,
-        },
-        0.2,
-        0.3,
-    );
-    recs
-}
-
-/// Three updates through the ABI and through the driver; every particle and pose bit-equal.
+/// Three updates (five with the robust model) through the ABI and through the driver; every
+/// particle and pose, the robust table, p_inject and the averages bit-equal.
 #[allow(clippy::too_many_arguments)]
 fn check<E: Real, C: DistanceCell, M>(
     abi: &Abi<<Store<E> as Sets<E>>::C, M>,
     cmap: &M,
     map: &DistanceMap<'_, C>,
-    model: MclObservationModel,
+    model: Model,
     layout: u32,
     split: DrawSplit,
 ) where
     Store<E>: Sets<E>,
 {
+    // The robust model's table: the kernels' whole fill, and the C fill split among the cores.
+    let density = mcl_robust_rand_density(mcl_robust_params_default());
+    assert_eq!(density, RobustParams::default().rand_density());
+    let spec = TableSpec::new(ROBUST_SIGMA, density, map);
+    let mut table = vec![0u8; C::TABLE_LEN];
+    fill::<C>(&spec, 0, &mut table);
+    let mut cspec = MclRobustTableSpec::default();
+    let mut ctable = vec![0u8; abi.table_len as usize];
+    unsafe {
+        assert_eq!((abi.table_spec)(ROBUST_SIGMA, density, cmap, &mut cspec), 0);
+        for k in 0..CORES {
+            let t = mcl_core_share(abi.table_len, k, CORES);
+            let st = (abi.table_fill)(&cspec, t.start, t.end, ctable.as_mut_ptr(), abi.table_len);
+            assert_eq!(st, 0);
+        }
+    }
+    assert_eq!(cspec, MclRobustTableSpec::from(spec));
+    assert_eq!(ctable, table);
+    let cmodel = MclRobustTableModel {
+        table: ctable.as_ptr(),
+        table_len: abi.table_len,
+        lo: cspec.lo,
+        nats_per_unit: cspec.nats_per_unit,
+    };
+    let (crecovery, updates) = match model {
+        Model::Gaussian(_) => (MclRecovery::default(), 3),
+        Model::Robust => (ALPHAS, 5),
+    };
+    let recovery = Recovery {
+        alpha_slow: crecovery.alpha_slow,
+        alpha_fast: crecovery.alpha_fast,
+    };
+    let (mut averages, mut caverages) = (Averages::default(), MclAverages::default());
+    let mut injecting = 0;
     let init = initial::<E>();
     let mut store = Store::new(&init);
     let (mut ra, mut rb) = (init.clone(), init.clone());
@@ -199,22 +159,26 @@ fn check<E: Real, C: DistanceCell, M>(
     }
     let nb = block_count(N);
     let mut front = 0usize;
-    for step in 1..=3u32 {
+    for step in 1..=updates {
         // The driver.
         let rng = Rng::new(SEED).step(step);
+        let increment = if step == 4 { KIDNAP } else { INC };
         let input = StepInput {
             map,
-            model: ObservationModel {
-                sigma_obs: model.sigma_obs,
-                scale: model.scale,
-            }
-            .into(),
+            model: match model {
+                Model::Gaussian(m) => ObservationModel {
+                    sigma_obs: m.sigma_obs,
+                    scale: m.scale,
+                }
+                .into(),
+                Model::Robust => Likelihood::Robust(TableModel::new(&table, &spec)),
+            },
             beams: &grid_beams,
-            increment: INC,
+            increment,
             noise: MotionNoise::default(),
             rng,
-            recovery: kernels::recovery::Recovery::OFF,
-            averages: Default::default(),
+            recovery,
+            averages,
         };
         let (mut prefix, mut pose) = (vec![0.0; nb + 1], vec![PoseSums::default(); nb]);
         let mut scratch = StepScratch {
@@ -222,12 +186,13 @@ fn check<E: Real, C: DistanceCell, M>(
             pose: &mut pose,
         };
         let report = run_step(&mut bufs, &input, CORES as usize, split, &mut scratch);
+        averages = report.averages;
         // The C ABI, core by core, phase by phase.
         let key = MclRngKey { seed: SEED, step };
         let inc = MclOdomIncrement {
-            forward: INC.forward,
-            lateral: INC.lateral,
-            rotation: INC.rotation,
+            forward: increment.forward,
+            lateral: increment.lateral,
+            rotation: increment.rotation,
         };
         let noise = MclMotionNoise {
             sigma_forward: 0.1,
@@ -246,9 +211,15 @@ fn check<E: Real, C: DistanceCell, M>(
             }
             for k in 0..CORES {
                 let r = mcl_core_particles(N as u32, k, CORES);
-                let n_beams = cbeams.len() as u32;
-                let st =
-                    (abi.observation)(&f, r.start, r.end, cmap, cbeams.as_ptr(), n_beams, &model);
+                let (bp, n_beams) = (cbeams.as_ptr(), cbeams.len() as u32);
+                let st = match &model {
+                    Model::Gaussian(m) => {
+                        (abi.observation)(&f, r.start, r.end, cmap, bp, n_beams, m)
+                    }
+                    Model::Robust => {
+                        (abi.observation_robust)(&f, r.start, r.end, cmap, bp, n_beams, &cmodel)
+                    }
+                };
                 assert_eq!(st, 0);
             }
             for k in 0..CORES {
@@ -275,6 +246,13 @@ fn check<E: Real, C: DistanceCell, M>(
             );
             assert_eq!(plan.total.to_bits(), report.plan.total.to_bits());
             assert_eq!(plan.u.to_bits(), report.plan.u.to_bits());
+            let mut p_inject = -1.0f32;
+            let w_avg = plan.total / N as f32;
+            let st = mcl_recovery_update(&crecovery, &mut caverages, w_avg, &mut p_inject);
+            assert_eq!(st, 0);
+            assert_eq!(p_inject.to_bits(), report.p_inject.to_bits(), "step {step}");
+            assert_eq!(caverages, MclAverages::from(averages));
+            injecting += (p_inject > 0.0) as u32;
             for k in 0..CORES {
                 let st = match split {
                     DrawSplit::ByDestination => {
@@ -288,6 +266,10 @@ fn check<E: Real, C: DistanceCell, M>(
                 };
                 assert_eq!(st, 0);
             }
+            for k in 0..CORES {
+                let s = mcl_core_share(N as u32, k, CORES);
+                assert_eq!((abi.inject)(&b, s.start, s.end, p_inject, key, cmap), 0);
+            }
         }
         front = 1 - front;
         let driver = bufs.front();
@@ -299,50 +281,8 @@ fn check<E: Real, C: DistanceCell, M>(
             assert_eq!(got, want, "particle {i}, step {step}");
         }
     }
-}
-
-fn maps() -> (Vec<f32>, Vec<u8>, GridGeometry, MclGridGeometry) {
-    let (g, cells) = grid();
-    let cg = MclGridGeometry {
-        width: g.width,
-        height: g.height,
-        resolution: g.resolution,
-        origin_x: g.origin_x,
-        origin_y: g.origin_y,
-    };
-    let n = g.cells() + 1;
-    let (mut f, mut q) = (vec![0.0f32; n], vec![0u8; n]);
-    let mut scratch = vec![0u32; unsafe { mcl_distance_transform_scratch_len(&cg) } as usize];
-    let sl = scratch.len() as u32;
-    unsafe {
-        let st = mcl_distance_transform_fp32(
-            cells.as_ptr(),
-            &cg,
-            1.5,
-            f.as_mut_ptr(),
-            n as u32,
-            scratch.as_mut_ptr(),
-            sl,
-        );
-        assert_eq!(st, 0);
-        let st = mcl_distance_transform_u8(
-            cells.as_ptr(),
-            &cg,
-            1.5,
-            q.as_mut_ptr(),
-            n as u32,
-            scratch.as_mut_ptr(),
-            sl,
-        );
-        assert_eq!(st, 0);
-    }
-    // The same as the kernels' own transform.
-    let grid = OccupancyGrid::new(g, &cells).unwrap();
-    let mut f2 = vec![0.0f32; n];
-    let mut s2 = vec![0u32; kernels::edt::scratch_len(&g)];
-    kernels::edt::distance_transform(&grid, 1.5, &mut f2, &mut s2).unwrap();
-    assert_eq!(f, f2);
-    (f, q, g, cg)
+    // With recovery on, the run injects (else the injection's equality would be vacuous).
+    assert_eq!(injecting > 0, matches!(model, Model::Robust));
 }
 
 #[test]
@@ -350,18 +290,7 @@ fn every_variant_layout_and_split_matches_the_driver() {
     let (f, q, g, cg) = maps();
     let fmap = DistanceMap::from_cells(g, 1.5, &f).unwrap();
     let qmap = DistanceMap::from_cells(g, 1.5, &q).unwrap();
-    let cf = MclMapF32 {
-        geometry: cg,
-        r_max: 1.5,
-        cells: f.as_ptr(),
-        n_cells: f.len() as u32,
-    };
-    let cq = MclMapU8 {
-        geometry: cg,
-        r_max: 1.5,
-        cells: q.as_ptr(),
-        n_cells: q.len() as u32,
-    };
+    let (cf, cq) = c_maps(&f, &q, cg);
     let (mut mf, mut mq) = (
         MclObservationModel::default(),
         MclObservationModel::default(),
@@ -379,6 +308,11 @@ fn every_variant_layout_and_split_matches_the_driver() {
         by_destination: mcl_resampling_draw_by_destination_fp32,
         by_source: mcl_resampling_draw_by_source_fp32,
         pose_sums: mcl_pose_block_sums_fp32,
+        observation_robust: mcl_observation_robust_fp32,
+        table_spec: mcl_robust_table_spec_fp32,
+        table_fill: mcl_robust_table_fill_fp32,
+        table_len: MCL_ROBUST_TABLE_LEN_F32,
+        inject: mcl_recovery_inject_fp32,
     };
     let fp32qm = Abi {
         motion: mcl_motion_fp32qm,
@@ -387,6 +321,11 @@ fn every_variant_layout_and_split_matches_the_driver() {
         by_destination: mcl_resampling_draw_by_destination_fp32qm,
         by_source: mcl_resampling_draw_by_source_fp32qm,
         pose_sums: mcl_pose_block_sums_fp32qm,
+        observation_robust: mcl_observation_robust_fp32qm,
+        table_spec: mcl_robust_table_spec_u8,
+        table_fill: mcl_robust_table_fill_u8,
+        table_len: MCL_ROBUST_TABLE_LEN_U8,
+        inject: mcl_recovery_inject_fp32qm,
     };
     let fp16qm = Abi {
         motion: mcl_motion_fp16qm,
@@ -395,12 +334,22 @@ fn every_variant_layout_and_split_matches_the_driver() {
         by_destination: mcl_resampling_draw_by_destination_fp16qm,
         by_source: mcl_resampling_draw_by_source_fp16qm,
         pose_sums: mcl_pose_block_sums_fp16qm,
+        observation_robust: mcl_observation_robust_fp16qm,
+        table_spec: mcl_robust_table_spec_u8,
+        table_fill: mcl_robust_table_fill_u8,
+        table_len: MCL_ROBUST_TABLE_LEN_U8,
+        inject: mcl_recovery_inject_fp16qm,
     };
     for layout in [MCL_LAYOUT_AOS, MCL_LAYOUT_SOA] {
         for split in [DrawSplit::ByDestination, DrawSplit::BySource] {
-            check::<f32, f32, _>(&fp32, &cf, &fmap, mf, layout, split);
-            check::<f32, u8, _>(&fp32qm, &cq, &qmap, mq, layout, split);
-            check::<F16, u8, _>(&fp16qm, &cq, &qmap, mq, layout, split);
+            for (a, b) in [
+                (Model::Gaussian(mf), Model::Gaussian(mq)),
+                (Model::Robust, Model::Robust),
+            ] {
+                check::<f32, f32, _>(&fp32, &cf, &fmap, a, layout, split);
+                check::<f32, u8, _>(&fp32qm, &cq, &qmap, b, layout, split);
+                check::<F16, u8, _>(&fp16qm, &cq, &qmap, b, layout, split);
+            }
         }
     }
 }
