@@ -4,7 +4,9 @@
 //! `mclsim-kernels-capi` for riscv32imafc-unknown-none-elf), runs it with `mclsim run --cores 9`
 //! (8 workers), for each variant (fp32, fp32qm, fp16qm: `VARIANT=...`), and compares each
 //! update's pose estimate and resampling plan and the checksum of the final particle set with
-//! `driver::run_step` on the inputs of `examples/gap9-mcl/scenario.h`, rebuilt here. (Without `make`, it runs the Makefile's two
+//! `driver::run_step` on the inputs of `examples/gap9-mcl/scenario.h`, rebuilt here, and the
+//! robust observation it runs once on the final set (the table filled by the 8 workers, the
+//! weighed set) with `kernels::robust::{fill, weigh}`. (Without `make`, it runs the Makefile's two
 //! commands itself.) Each variant is also built for GAP9's ABI (`ISA=gap9`: the library for
 //! riscv32imc + Zfinx/Zhinx, ilp32, the C code by `mclsim-cc --isa gap9`) and run with
 //! `mclsim run --isa gap9`: the same bits.
@@ -21,6 +23,7 @@ use kernels::particles::{AosBuffers, AosMut, DoubleBuffer, Pose, Record};
 use kernels::partition::block_count;
 use kernels::pose::PoseSums;
 use kernels::rng::Rng;
+use kernels::robust::{fill, weigh, RobustParams, TableModel, TableSpec};
 use kernels::variant::{Fp16Qm, Fp32, Fp32Qm, VariantTypes};
 
 // scenario.h, in Rust.
@@ -30,6 +33,7 @@ const N: usize = 1024;
 const UPDATES: u32 = 4;
 const SEED: u32 = 42;
 const CORES: usize = 8;
+const ROBUST_SIGMA: f32 = 0.35;
 const BEAMS: [(f32, f32); 16] = [
     (0.62, -0.21),
     (0.65, -0.15),
@@ -66,7 +70,8 @@ fn fnv1a(bytes: &[u8]) -> u32 {
     })
 }
 
-/// The lines main.c prints that carry results: `update K pose ... plan ...` and `checksum ...`.
+/// The lines main.c prints that carry results: `update K pose ... plan ...`, `checksum ...` and
+/// `robust table ... weighed ...`.
 fn native<V: VariantTypes>() -> Vec<String> {
     let g = GridGeometry::new(MAP_W as u32, MAP_H as u32, 0.05, 0.0, 0.0).unwrap();
     let cells: Vec<u8> = (0..MAP_H)
@@ -152,6 +157,22 @@ fn native<V: VariantTypes>() -> Vec<String> {
         std::slice::from_raw_parts(front.as_ptr().cast::<u8>(), std::mem::size_of_val(front))
     };
     lines.push(format!("checksum {:08x}", fnv1a(bytes)));
+    // The robust model once on the final set.
+    let spec = TableSpec::new(ROBUST_SIGMA, RobustParams::default().rand_density(), &map);
+    let mut table = vec![0u8; <V::Cell as kernels::robust::TableCell>::TABLE_LEN];
+    fill::<V::Cell>(&spec, 0, &mut table);
+    let mut fin = front.to_vec();
+    let model = TableModel::new(&table, &spec);
+    weigh(&mut AosMut(&mut fin), &map, &grid_beams, &model);
+    // SAFETY: as above.
+    let bytes = unsafe {
+        std::slice::from_raw_parts(fin.as_ptr().cast::<u8>(), std::mem::size_of_val(&fin[..]))
+    };
+    lines.push(format!(
+        "robust table {:08x} weighed {:08x}",
+        fnv1a(&table),
+        fnv1a(bytes)
+    ));
     lines
 }
 
@@ -274,7 +295,11 @@ fn check<V: VariantTypes>(isa: &str) {
     );
     let emulated: Vec<&str> = stdout
         .lines()
-        .filter(|l| l.starts_with("update ") || l.starts_with("checksum "))
+        .filter(|l| {
+            ["update ", "checksum ", "robust "]
+                .iter()
+                .any(|p| l.starts_with(p))
+        })
         .collect();
     assert_eq!(
         emulated,

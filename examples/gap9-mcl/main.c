@@ -16,10 +16,14 @@
  *
  * and the cluster controller swaps the front and back sets between updates. Worker 0 reads its
  * cycle counter (pi_perf_*) after each phase's closing barrier, so each step's time is the
- * team's (the slowest worker's, barrier included). Printed: the pose estimate of each update
- * and the plan (as float bits), the FNV-1a checksum of the final set, and the ns per particle
- * at 400 MHz per step (Table I of the paper). tests/gap9_mcl.rs checks the bits against
- * kernels::driver run natively on the same inputs (scenario.h).
+ * team's (the slowest worker's, barrier included). After the timed updates, one more fork
+ * weighs the final set once with the robust observation model: every worker fills its share
+ * of the table (mcl_robust_table_fill_M on mcl_core_share(MCL_ROBUST_TABLE_LEN_M, k, n)), a
+ * barrier, then mcl_observation_robust_V on its particles. Printed: the pose estimate of each
+ * update and the plan (as float bits), the FNV-1a checksum of the final set, the FNV-1a of the
+ * robust table and of the set it weighed, and the ns per particle at 400 MHz per step of the
+ * updates (Table I of the paper). tests/gap9_mcl.rs checks the bits against kernels::driver
+ * and kernels::robust run natively on the same inputs (scenario.h).
  *
  * The precision variant is chosen at compile time: -DVARIANT_fp32 (the default), -DVARIANT_fp32qm
  * or -DVARIANT_fp16qm (`make VARIANT=fp16qm`); the names below with _V are that variant's. */
@@ -40,6 +44,9 @@ typedef MclMapU8 map_t;
 typedef uint8_t cell_t;
 #define DISTANCE_TRANSFORM mcl_distance_transform_u8
 #define OBSERVATION_MODEL mcl_observation_model_u8
+#define ROBUST_TABLE_SPEC mcl_robust_table_spec_u8
+#define ROBUST_TABLE_FILL mcl_robust_table_fill_u8
+#define ROBUST_TABLE_LEN MCL_ROBUST_TABLE_LEN_U8
 #elif defined(VARIANT_fp32qm)
 #define VARIANT_NAME "fp32qm"
 #define V(name) name##_fp32qm
@@ -49,6 +56,9 @@ typedef MclMapU8 map_t;
 typedef uint8_t cell_t;
 #define DISTANCE_TRANSFORM mcl_distance_transform_u8
 #define OBSERVATION_MODEL mcl_observation_model_u8
+#define ROBUST_TABLE_SPEC mcl_robust_table_spec_u8
+#define ROBUST_TABLE_FILL mcl_robust_table_fill_u8
+#define ROBUST_TABLE_LEN MCL_ROBUST_TABLE_LEN_U8
 #else
 #define VARIANT_NAME "fp32"
 #define V(name) name##_fp32
@@ -58,6 +68,9 @@ typedef MclMapF32 map_t;
 typedef float cell_t;
 #define DISTANCE_TRANSFORM mcl_distance_transform_fp32
 #define OBSERVATION_MODEL mcl_observation_model_fp32
+#define ROBUST_TABLE_SPEC mcl_robust_table_spec_fp32
+#define ROBUST_TABLE_FILL mcl_robust_table_fill_fp32
+#define ROBUST_TABLE_LEN MCL_ROBUST_TABLE_LEN_F32
 #endif
 
 #define N N_PARTICLES
@@ -81,6 +94,7 @@ PI_L1 static cell_t distance[MAP_CELLS + 1];
 PI_L1 static float prefix[NB + 1];
 PI_L1 static MclPoseSums pose_sums[NB];
 PI_L1 static MclGridBeam grid_beams[N_BEAMS];
+PI_L1 static uint8_t robust_table[ROBUST_TABLE_LEN];
 PI_L2 static uint8_t grid[MAP_CELLS];
 PI_L2 static uint32_t edt_scratch[MAP_CELLS + 3 * MAP_W];
 
@@ -93,6 +107,8 @@ struct update {
     particles_t front, back;
     map_t map;
     MclObservationModel model;
+    MclRobustTableSpec robust_spec;
+    MclRobustTableModel robust_model;
     MclOdomIncrement inc;
     MclMotionNoise noise;
     MclRngKey key;
@@ -165,6 +181,22 @@ static void update_worker(void *arg)
     if (k == 0)
         u->t[T_POSE] = pi_perf_read(PI_PERF_CYCLES);
 
+    u->status[k] = st;
+}
+
+/* The robust observation of the final set, once: each worker fills its share of the table,
+ * then (after a barrier: every entry is built) weighs its particles with it. */
+static void robust_worker(void *arg)
+{
+    struct update *u = (struct update *)arg;
+    uint32_t k = pi_core_id(), n = pi_cl_team_nb_cores();
+    MclRange entries = mcl_core_share(ROBUST_TABLE_LEN, k, n);
+    MclRange mine = mcl_core_particles(N, k, n);
+    int32_t st = ROBUST_TABLE_FILL(&u->robust_spec, entries.start, entries.end, robust_table,
+                                   ROBUST_TABLE_LEN);
+    pi_cl_team_barrier();
+    st |= V(mcl_observation_robust)(&u->front, mine.start, mine.end, &u->map, grid_beams,
+                                      N_BEAMS, &u->robust_model);
     u->status[k] = st;
 }
 
@@ -248,6 +280,26 @@ static void cluster_main(void *arg)
     printf("checksum %08x\n", (unsigned)scenario_fnv1a(u->front.records, N * sizeof(record_t)));
     printf("estimate x %d mm, y %d mm, yaw %d mrad\n", (int)(u->pose.x * 1000.0f),
            (int)(u->pose.y * 1000.0f), (int)(u->pose.yaw * 1000.0f));
+
+    /* The robust model (default mixture, sigma ROBUST_SIGMA) on the final set, once. */
+    float density = mcl_robust_rand_density(mcl_robust_params_default());
+    if (ROBUST_TABLE_SPEC(ROBUST_SIGMA, density, &u->map, &u->robust_spec) != MCL_OK) {
+        printf("gap9-mcl: robust table spec failed\n");
+        run->failed = 1;
+        return;
+    }
+    u->robust_model = (MclRobustTableModel){robust_table, ROBUST_TABLE_LEN, u->robust_spec.lo,
+                                            u->robust_spec.nats_per_unit};
+    pi_cl_team_fork(cores, robust_worker, u);
+    for (uint32_t k = 0; k < cores; k++)
+        if (u->status[k] != MCL_OK) {
+            printf("gap9-mcl: robust observation: worker %u status %d\n", (unsigned)k,
+                   (int)u->status[k]);
+            run->failed = 1;
+        }
+    printf("robust table %08x weighed %08x\n",
+           (unsigned)scenario_fnv1a(robust_table, ROBUST_TABLE_LEN),
+           (unsigned)scenario_fnv1a(u->front.records, N * sizeof(record_t)));
 
     uint64_t total = 0;
     printf("ns per particle at 400 MHz, %d particles, %u cores, mean of %d updates:\n", N,

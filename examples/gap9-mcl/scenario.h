@@ -18,6 +18,7 @@
 #define R_MAX 1.5f      /* distance map truncation, m (the paper's) */
 #define SIGMA_OBS 2.0f  /* beam end-point model, m (the paper's) */
 #define SIGMA_ODOM 0.1f /* odometry noise, m and rad (the paper's) */
+#define ROBUST_SIGMA 0.35f /* the robust model's sigma, m (run once on the final set) */
 
 #define N_PARTICLES 1024
 #define UPDATES 4
