@@ -242,7 +242,7 @@ fn stress_rows_rates_models_figures_and_determinism() {
                 assert_eq!(x["runs"], 1);
                 // Each model's own default sigma_obs (no --sigma-obs given).
                 let sigma = if model == "robust" { 0.25 } else { 0.35 };
-                assert_eq!(x["sigma_obs"].as_f64(), Some(sigma as f32 as f64), "{x}");
+                assert_eq!(x["sigma_obs"].as_f64(), Some(sigma), "{x}");
                 for key in [
                     "sensors",
                     "beams_per_sensor",
@@ -346,7 +346,7 @@ fn sigma_obs_defaults_per_model() {
         a.extend_from_slice(extra);
         rows(&a).0.remove(0)
     };
-    let sigma = |r: &Value| r["sigma_obs"].as_f64().unwrap() as f32;
+    let sigma = |r: &Value| r["sigma_obs"].as_f64().unwrap();
     assert_eq!(sigma(&run(&[])), 0.35);
     let robust = run(&["--obs-model", "robust"]);
     assert_eq!(sigma(&robust), 0.25);

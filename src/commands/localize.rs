@@ -11,7 +11,9 @@
 //! a likelihood pulls them back. Read as cells (the EDT of the lineage's code is in cells),
 //! 2 cells = 0.1 m: tracking is good, but the likelihood is so sharp that the first updates
 //! collapse the particles onto the best early match, often in an artificial maze. The default is
-//! 0.35 m (`--sigma-obs` sets any value), annealed (`--anneal 3,10`, `kernels::params::Anneal`):
+//! 0.35 m with the Gaussian model and 0.25 m with the robust one, whose bounded cost per beam
+//! affords the sharper term (`eval::runner::DEFAULT_SIGMA_OBS_ROBUST`; `--sigma-obs` sets any
+//! value), annealed (`--anneal 3,10`, `kernels::params::Anneal`):
 //! the first update uses 3 x sigma_obs, about the beam end-point error of the best of 4,096
 //! uniformly spread particles, and the factor returns linearly to 1 over 10 updates; `--anneal
 //! 1,0` is the paper's fixed sigma. The sweeps are in the README.
@@ -400,7 +402,7 @@ pub fn main(a: Args) -> Result<i32> {
             .map(|c| {
                 let s = summarize(&c.runs);
                 json!({"particles": c.config.particles, "variant": c.config.variant.name(),
-                       "obs_model": a.obs_model.0.name(), "sigma_obs": sigma_obs(&a, &a.obs_model.0),
+                       "obs_model": a.obs_model.0.name(), "sigma_obs": decimal(sigma_obs(&a, &a.obs_model.0)),
                        "recovery": recovery_name(&a.recovery),
                        "sensors": c.config.sensors, "beams_per_sensor": c.config.beams,
                        "runs": s.runs, "success_rate": s.success_rate, "ate_rmse_m": num(s.ate_rmse),
@@ -729,4 +731,11 @@ fn parse_anneal(s: &str) -> Result<Anneal> {
 /// The sigma_obs a run of `model` uses: `--sigma-obs`, else the model's default.
 pub(crate) fn sigma_obs(a: &Args, model: &kernels::params::ObsModel) -> f32 {
     a.sigma_obs.unwrap_or_else(|| default_sigma_obs(model))
+}
+
+/// An f32 as the JSON number of its shortest decimal form (0.35, not the f64 0.3499999940395355).
+pub(crate) fn decimal(x: f32) -> serde_json::Value {
+    x.to_string()
+        .parse::<f64>()
+        .map_or(serde_json::Value::Null, serde_json::Value::from)
 }

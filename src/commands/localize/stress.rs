@@ -101,7 +101,7 @@ pub(super) fn main(
             .map(|(k, s)| {
                 let c = k.config;
                 json!({"tof_outliers": k.rate, "obs_model": k.model.name(),
-                       "sigma_obs": super::sigma_obs(a, &k.model),
+                       "sigma_obs": super::decimal(super::sigma_obs(a, &k.model)),
                        "recovery": super::recovery_name(&params.recovery),
                        "particles": c.particles, "variant": c.variant.name(),
                        "sensors": c.sensors, "beams_per_sensor": c.beams,
