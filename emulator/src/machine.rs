@@ -110,6 +110,10 @@ pub struct Machine {
     /// An observer watches the run: markers are kept in `marker_log` for it.
     observed: bool,
     marker_log: Vec<Marker>,
+    /// The step in progress is accounted after it executes (`step_timed`): `attend` leaves the
+    /// markers it stored for after that, so that their counters include the instruction whole,
+    /// as in the fast loop (which attends after accounting).
+    markers_later: bool,
 }
 
 /// What one instruction step ended with.
@@ -155,6 +159,7 @@ impl Machine {
             cursor: vec![Cursor::NONE; cores as usize],
             observed: false,
             marker_log: Vec::new(),
+            markers_later: false,
         })
     }
 
@@ -498,7 +503,10 @@ impl Machine {
             // whose first shared request comes at or after `limit` waits, except one at the cycle
             // the core won the pick; the others run on for a bounded stretch; an access left for
             // later is made first and waits for its turn; after a system instruction the core
-            // yields once it has reached `limit`.
+            // yields once it has reached `limit`. A rescan asked for by the last turn was this pick
+            // (the fast loop's caller clears it too, whatever the turn ended with: a core that
+            // went to sleep leaves it set).
+            self.rescan = false;
             let won = {
                 let t = self.timing.as_ref().expect("timing mode");
                 t.clock[c].max(t.key[c]) + 1
@@ -690,7 +698,9 @@ impl Machine {
             pc: h.pc,
             ..Executed::default()
         };
+        self.markers_later = true;
         let step = self.step(c, Some(&mut ex));
+        self.markers_later = false;
         let timing = self.timing.as_mut().expect("timing mode");
         let h = &mut self.harts[c];
         // The core's own wake-up, if its step already set it (the last arrival at a barrier it
@@ -719,8 +729,12 @@ impl Machine {
             timing.sleep_until(c, woke, &mut h.counters);
         }
         h.cycle = timing.clock[c];
+        let last = timing.last;
+        if !self.bus.markers.is_empty() {
+            self.take_markers();
+        }
         if let (Some(o), Some(b)) = (obs.as_mut(), before) {
-            let mut last = timing.last;
+            let mut last = last;
             if early > 0 {
                 last.stall += early;
                 last.cause = "icache";
@@ -832,6 +846,27 @@ impl Machine {
         while let Some(a) = self.bus.pop_dirty_code() {
             self.cache.invalidate(a);
         }
+        if !self.markers_later {
+            self.take_markers();
+        }
+        self.bus.clear_attention();
+        match self.bus.stop {
+            None => Step::Ran,
+            Some(s) => Step::Stopped(match s {
+                Stop::Tohost(1) => Exit::Pass,
+                Stop::Tohost(v) if v & 1 == 1 => Exit::Fail(v >> 1),
+                Stop::Tohost(v) => Exit::HtifCommand(v),
+                Stop::Eoc(v) => Exit::Code(v),
+                Stop::Dma(e) => Exit::Dma(e),
+                Stop::DispatchOverflow(o) => Exit::DispatchOverflow(o),
+            }),
+        }
+    }
+
+    /// Record the markers stored since the last call in the region profile (and for an
+    /// observer) with their cores' counters now.
+    #[cold]
+    fn take_markers(&mut self) {
         for (core, id, begin) in std::mem::take(&mut self.bus.markers) {
             let h = &self.harts[core as usize];
             let mut now = h.counters;
@@ -850,18 +885,6 @@ impl Machine {
             } else {
                 self.profile.end(core, id, &now);
             }
-        }
-        self.bus.clear_attention();
-        match self.bus.stop {
-            None => Step::Ran,
-            Some(s) => Step::Stopped(match s {
-                Stop::Tohost(1) => Exit::Pass,
-                Stop::Tohost(v) if v & 1 == 1 => Exit::Fail(v >> 1),
-                Stop::Tohost(v) => Exit::HtifCommand(v),
-                Stop::Eoc(v) => Exit::Code(v),
-                Stop::Dma(e) => Exit::Dma(e),
-                Stop::DispatchOverflow(o) => Exit::DispatchOverflow(o),
-            }),
         }
     }
 
