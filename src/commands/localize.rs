@@ -182,7 +182,7 @@ pub struct Args {
     stress: bool,
     /// Kidnapped drone: the truth of each standard sequence jumps 2 m at SECONDS (positive,
     /// inside the flight; the odometry does not see it); every configuration runs with recovery
-    /// off and on (--recovery, or 0.001,0.1 when that is off) and reports the recovery time; not
+    /// off and on (--recovery, or 0.01,0.5 when that is off) and reports the recovery time; not
     /// with --sequence-dir or --engine emu.
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true,
           conflicts_with_all = ["sequence_dir", "write_scenario"])]

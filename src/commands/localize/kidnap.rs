@@ -1,6 +1,7 @@
 //! `localize --kidnap SECONDS`: the kidnapped drone ([`mclsim::eval::kidnap`]): every selected
 //! standard sequence with the truth jumping 2 m at SECONDS, every configuration with recovery
-//! off and on (`--recovery SLOW,FAST`, or AMCL's 0.001,0.1 when it is off); a row per (recovery, configuration): the share of runs that tracked the truth
+//! off and on (`--recovery SLOW,FAST`, or 0.01,0.5 when it is off); a row per (recovery,
+//! configuration): the share of runs that tracked the truth
 //! just before the jump, the share that recovered by the end, and the recovery time
 //! ([`mclsim::eval::metrics::recovery`]: from the jump until the estimate meets `localize`'s
 //! success rule again, converged within 0.2 m and 36 degrees and never more than 1 m off
@@ -20,11 +21,16 @@ use mclsim::eval::runner::World;
 use mclsim::scenario::sensor_model::SensorModel;
 use serde_json::json;
 
-/// Recovery when on and `--recovery` is off: AMCL's recovery_alpha_slow and
-/// recovery_alpha_fast.
+/// Recovery when on and `--recovery` is off: alpha_slow 0.01, alpha_fast 0.5. Measured
+/// (`mclsim localize --kidnap 30 --particles 4096 [--obs-model robust] --recovery A,B`, 36 runs
+/// per variant, the README has the tables): AMCL's suggested 0.001,0.1 recover 33-39 % of the
+/// kidnapped runs with the robust model (no more than without recovery) and 19-31 % with the
+/// Gaussian one; 0.0005,0.05 the same 39 %; 0.01,0.5 recover 81-100 % (robust) and 89-94 %
+/// (Gaussian), and leave the goal runs of issue 20 at 100 % (the short-term average follows a
+/// collapse within a few updates, the long-term one within a hundred).
 pub(super) const ON: Alphas = Alphas {
-    alpha_slow: 0.001,
-    alpha_fast: 0.1,
+    alpha_slow: 0.01,
+    alpha_fast: 0.5,
 };
 
 /// The recovery settings compared: off, and on with `--recovery` (its pair, or [`ON`] when it
