@@ -163,6 +163,11 @@ impl Machine {
     /// same run without it.
     pub fn run(&mut self, mut obs: Option<&mut dyn Observer>) -> Outcome {
         self.observed = obs.is_some();
+        if self.observed {
+            // The devices report to the observer (drained with the markers).
+            self.bus.dma.records = Some(Box::default());
+            self.bus.eu.records = Some(Box::default());
+        }
         if let Some(t) = self.timing.as_mut() {
             t.trace = obs.is_some();
         }
@@ -273,9 +278,20 @@ impl Machine {
         self.flush_markers(o);
     }
 
+    /// Tell the observer of the markers stored and of what the DMA and the event unit did.
     fn flush_markers(&mut self, o: &mut dyn Observer) {
         for m in std::mem::take(&mut self.marker_log) {
             o.marker(&m);
+        }
+        if let Some(r) = self.bus.dma.records.as_mut().filter(|r| !r.is_empty()) {
+            for d in r.drain(..) {
+                o.dma(&d);
+            }
+        }
+        if let Some(r) = self.bus.eu.records.as_mut().filter(|r| !r.is_empty()) {
+            for e in r.drain(..) {
+                o.event_unit(&e);
+            }
         }
     }
 

@@ -19,6 +19,8 @@
 //! through [`Fanout`].
 
 use crate::counters::Counters;
+use crate::devices::dma::DmaRecord;
+use crate::devices::event_unit::EuRecord;
 use crate::hart::Hart;
 use crate::isa::{Class, Inst};
 use crate::memory::Bus;
@@ -94,6 +96,12 @@ pub trait Observer {
     fn marker(&mut self, _m: &Marker) {}
     /// The run ended (`outcome` holds the exit and every core's final counters).
     fn finish(&mut self, _view: &mut View<'_>, _outcome: &Outcome) {}
+    /// A DMA transfer was queued or completed (records carry their cycle; they come after the
+    /// instruction that queued the transfer, a completion after the next observed instruction
+    /// or at the end of the run, before [`Observer::finish`]).
+    fn dma(&mut self, _r: &DmaRecord) {}
+    /// The event unit dispatched a value or released a barrier (delivered as [`Observer::dma`]).
+    fn event_unit(&mut self, _r: &EuRecord) {}
 }
 
 /// Several observers, called in order.
@@ -125,6 +133,16 @@ impl Observer for Fanout<'_> {
     fn finish(&mut self, view: &mut View<'_>, outcome: &Outcome) {
         for o in self.observers.iter_mut() {
             o.finish(view, outcome);
+        }
+    }
+    fn dma(&mut self, r: &DmaRecord) {
+        for o in self.observers.iter_mut() {
+            o.dma(r);
+        }
+    }
+    fn event_unit(&mut self, r: &EuRecord) {
+        for o in self.observers.iter_mut() {
+            o.event_unit(r);
         }
     }
 }

@@ -34,3 +34,12 @@ pub const MCL_STEPS: [(u32, &str); 4] = [
     (RESAMPLING, "resampling"),
     (POSE, "pose"),
 ];
+
+/// The name of region `id` (`None`: not a firmware region).
+pub fn name(id: u32) -> Option<&'static str> {
+    match id {
+        STEP => Some("step"),
+        TRANSFER => Some("transfer"),
+        _ => MCL_STEPS.iter().find(|&&(i, _)| i == id).map(|&(_, n)| n),
+    }
+}

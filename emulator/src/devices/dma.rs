@@ -71,6 +71,16 @@ pub struct Completion {
     pub event: bool,
 }
 
+/// What the DMA did, for observers of a run (`Dma::records`, `Observer::dma`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DmaRecord {
+    /// `transfer` was queued at cycle `at` by the store that completed its command (its first
+    /// beat may start at `transfer.start`).
+    Queued { at: u64, transfer: Transfer },
+    /// Transfer `id` of `core` completed: its last beat ended at cycle `at`.
+    Done { at: u64, core: u32, id: u32 },
+}
+
 /// The side of a transfer that [`DmaError::Bus`] found outside memory.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Side {
@@ -194,6 +204,9 @@ pub struct Dma {
     free: u64,
     /// Cycle-stamped log of queued and finished transfers, when enabled (tests).
     pub log: Option<Vec<String>>,
+    /// Queued and finished transfers for observers, when enabled (`None`, the default, costs one
+    /// test per transfer; boxed for the bus's size, see `error`). The machine drains it.
+    pub records: Option<Box<Vec<DmaRecord>>>,
     /// A command or transfer refused by the last store; the bus takes it and stops the run.
     /// (Boxed: the DMA sits inside the bus, and the larger bus changed the code generated for the
     /// fast timed loop, 235 to 242 host instructions per emulated instruction on 9 cores.)
@@ -209,6 +222,7 @@ impl Dma {
             queue: VecDeque::new(),
             free: 0,
             log: None,
+            records: None,
             error: None,
         }
     }
@@ -283,6 +297,12 @@ impl Dma {
                             t.len
                         ));
                     }
+                    if let Some(r) = &mut self.records {
+                        r.push(DmaRecord::Queued {
+                            at: now,
+                            transfer: t,
+                        });
+                    }
                     self.queue.push_back(t);
                 }
                 Some(())
@@ -355,6 +375,13 @@ impl Dma {
         self.busy &= !(1 << t.id);
         if let Some(log) = &mut self.log {
             log.push(format!("[{end}] dma done id {}", t.id));
+        }
+        if let Some(r) = &mut self.records {
+            r.push(DmaRecord::Done {
+                at: end,
+                core: t.core,
+                id: t.id,
+            });
         }
         Some(Completion {
             core: t.core,

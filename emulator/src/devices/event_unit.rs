@@ -78,6 +78,31 @@ impl std::fmt::Display for DispatchOverflow {
     }
 }
 
+/// What the event unit did, for observers of a run (`EventUnit::records`,
+/// `Observer::event_unit`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EuRecord {
+    /// Core `core` pushed `value` to the dispatch FIFOs of the cores of `team` (a mask); it
+    /// arrives there at cycle `at`.
+    DispatchPush {
+        at: u64,
+        core: u32,
+        value: u32,
+        team: u32,
+    },
+    /// Core `core` popped `value` from its dispatch FIFO; its load returns at cycle `at` (when it
+    /// slept for the value: the cycle it wakes).
+    DispatchPop { at: u64, core: u32, value: u32 },
+    /// Barrier `barrier` completed when its last participant, core `core`, arrived at cycle `at`;
+    /// the cores of `target` (a mask) run again at `at + BARRIER`.
+    BarrierRelease {
+        at: u64,
+        core: u32,
+        barrier: u32,
+        target: u32,
+    },
+}
+
 /// A core to wake: at cycle `at`, with `value` as the result of the load that slept.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Wake {
@@ -146,6 +171,9 @@ pub struct EventUnit {
     pub overflow: Option<DispatchOverflow>,
     /// Cycle-stamped log of what happened, when enabled (tests).
     pub log: Option<Vec<String>>,
+    /// Dispatches and barrier releases for observers, when enabled (`None`, the default, costs
+    /// one test per dispatch or release). The machine drains it.
+    pub records: Option<Box<Vec<EuRecord>>>,
 }
 
 impl EventUnit {
@@ -168,6 +196,7 @@ impl EventUnit {
             present: cores,
             overflow: None,
             log: None,
+            records: None,
         }
     }
 
@@ -179,6 +208,12 @@ impl EventUnit {
     fn note(&mut self, t: u64, core: u32, what: impl FnOnce() -> String) {
         if let Some(log) = &mut self.log {
             log.push(format!("[{t}] core {core} {}", what()));
+        }
+    }
+
+    fn record(&mut self, r: EuRecord) {
+        if let Some(v) = &mut self.records {
+            v.push(r);
         }
     }
 
@@ -359,6 +394,12 @@ impl EventUnit {
             b.status = 0;
             let target = b.target;
             self.note(now, c as u32, || format!("completes barrier {n}"));
+            self.record(EuRecord::BarrierRelease {
+                at: now,
+                core: c as u32,
+                barrier: n as u32,
+                target,
+            });
             self.post(target, EVT_BARRIER, now + cl::BARRIER - cl::EU_WAKEUP);
         }
     }
@@ -378,6 +419,12 @@ impl EventUnit {
             });
             return;
         }
+        self.record(EuRecord::DispatchPush {
+            at,
+            core: pusher as u32,
+            value: v,
+            team,
+        });
         for c in 0..self.present {
             if self.team & (1 << c) == 0 {
                 continue;
@@ -388,6 +435,11 @@ impl EventUnit {
                 self.cores[c].waiting = None;
                 let at = arrive.max(since + cl::EU_SLEEP_REQUEST) + cl::EU_WAKEUP;
                 self.note(at, c as u32, || format!("wakes with dispatch {value:#x}"));
+                self.record(EuRecord::DispatchPop {
+                    at,
+                    core: c as u32,
+                    value,
+                });
                 self.wakes.push(Wake {
                     core: c as u32,
                     at,
@@ -401,11 +453,21 @@ impl EventUnit {
         match self.cores[c].fifo.front() {
             Some(&(v, at)) if at <= now => {
                 self.cores[c].fifo.pop_front();
+                self.record(EuRecord::DispatchPop {
+                    at: now,
+                    core: c as u32,
+                    value: v,
+                });
                 Access::Done(v)
             }
             Some(&(v, at)) => {
                 self.cores[c].fifo.pop_front();
                 let wake = at.max(now + cl::EU_SLEEP_REQUEST) + cl::EU_WAKEUP;
+                self.record(EuRecord::DispatchPop {
+                    at: wake,
+                    core: c as u32,
+                    value: v,
+                });
                 self.wakes.push(Wake {
                     core: c as u32,
                     at: wake,
