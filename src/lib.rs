@@ -20,3 +20,4 @@ pub mod placement;
 pub mod power;
 pub mod profile;
 pub mod scenario;
+pub mod timeline;

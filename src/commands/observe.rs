@@ -5,29 +5,90 @@
 //! too; with several it names a directory (created if missing) holding one file per
 //! configuration, named after it.
 
-use anyhow::Result;
+use anyhow::{bail, Context, Result};
 use emulator::observe::Fanout;
+use mclsim::timeline::{Timeline, Window, MAX_EVENTS};
+use std::path::{Path, PathBuf};
 
 /// The watching options (flattened into `run` and `profile`).
 #[derive(clap::Args, Clone, Debug, Default)]
-pub struct Args {}
+pub struct Args {
+    // The timeline (`mclsim::timeline`); the help states the event cap.
+    #[arg(long, value_name = "PATH",
+          help = format!("Write a timeline of the run in the Chrome Trace Event Format (JSON; \
+                          open it in ui.perfetto.dev or chrome://tracing): per core its regions, \
+                          sleeps and stall counters, the DMA's transfers and the event unit's \
+                          dispatches and barrier releases; at most {MAX_EVENTS} events are kept \
+                          (later ones are dropped and counted in otherData.dropped_events). On \
+                          `profile` with several configurations PATH is a directory with one \
+                          <configuration>.json per run"))]
+    pub timeline: Option<PathBuf>,
+    /// Keep only the timeline's events that overlap cycles START to END (slices clipped to it).
+    #[arg(long, value_name = "START:END", requires = "timeline", value_parser = Window::parse)]
+    pub timeline_window: Option<Window>,
+    /// Cycles per sample of the timeline's stall-counter tracks (1 to 1000000000).
+    #[arg(long, value_name = "CYCLES", default_value_t = 1000, requires = "timeline",
+          value_parser = clap::value_parser!(u64).range(1..=1_000_000_000))]
+    pub timeline_sample: u64,
+}
 
 impl Args {
     /// True if any option asks for an observer.
     pub fn any(&self) -> bool {
-        false
+        self.timeline.is_some()
     }
 
     /// Check the options before any run (bad paths, windows): one error, nothing run.
-    pub fn check(&self, _configurations: usize) -> Result<()> {
+    pub fn check(&self, configurations: usize) -> Result<()> {
+        if let Some(p) = &self.timeline {
+            check_path("--timeline", p, configurations)?;
+        }
         Ok(())
     }
 }
 
-#[allow(dead_code)] // read by the observers that come next
+/// `path` can take the output of `configurations` runs: a file whose directory exists (one
+/// run), or a directory (several; created if missing).
+fn check_path(option: &str, path: &Path, configurations: usize) -> Result<()> {
+    if configurations > 1 {
+        if path.exists() && !path.is_dir() {
+            bail!(
+                "{option} {}: {configurations} configurations write one file each, so PATH must \
+                 be a directory, and this is a file",
+                path.display()
+            );
+        }
+        return Ok(());
+    }
+    if path.is_dir() {
+        bail!(
+            "{option} {}: is a directory (one run writes one file)",
+            path.display()
+        );
+    }
+    let parent = path.parent().filter(|p| !p.as_os_str().is_empty());
+    if let Some(d) = parent.filter(|d| !d.is_dir()) {
+        bail!("{option} {}: no directory {}", path.display(), d.display());
+    }
+    Ok(())
+}
+
+/// The file a PATH option's output of one run goes to (`name`: see [`Watch::write`]).
+fn output(path: &Path, name: Option<&str>, ext: &str) -> Result<PathBuf> {
+    match name {
+        None => Ok(path.to_path_buf()),
+        Some(n) => {
+            std::fs::create_dir_all(path)
+                .with_context(|| format!("cannot create the directory {}", path.display()))?;
+            Ok(path.join(format!("{n}.{ext}")))
+        }
+    }
+}
+
 /// What one run is, for the observers' output: the program's ELF image (symbols) and a label.
 pub struct Subject<'a> {
     /// The ELF file's bytes.
+    #[allow(dead_code)] // read by the observers that come next
     pub elf: &'a [u8],
     /// The instruction set it runs in.
     pub isa: emulator::isa::profile::Isa,
@@ -37,22 +98,56 @@ pub struct Subject<'a> {
 
 /// The observers of one run, built from [`Args`].
 #[derive(Default)]
-pub struct Watch {}
+pub struct Watch {
+    timeline: Option<Timeline>,
+}
 
 impl Watch {
     /// The observers `args` asks for, for a run of `subject` whose outputs go to the files
     /// `paths` gives (see [`Args`]).
-    pub fn new(_args: &Args, _subject: &Subject<'_>) -> Result<Watch> {
-        Ok(Watch {})
+    pub fn new(args: &Args, subject: &Subject<'_>) -> Result<Watch> {
+        let timeline = args.timeline.as_ref().map(|_| {
+            Timeline::new(mclsim::timeline::Options {
+                clock_hz: subject.clock_hz,
+                sample: args.timeline_sample,
+                window: args.timeline_window.unwrap_or(Window::ALL),
+                firmware_regions: subject.elf == mclsim::firmware::elf(subject.isa),
+            })
+        });
+        Ok(Watch { timeline })
     }
 
     /// Add the observers to `fan`.
-    pub fn attach<'a>(&'a mut self, _fan: &mut Fanout<'a>) {}
+    pub fn attach<'a>(&'a mut self, fan: &mut Fanout<'a>) {
+        if let Some(t) = self.timeline.as_mut() {
+            fan.observers.push(t);
+        }
+    }
 
     /// After the run (the observers saw its end in `Observer::finish`): write the outputs
     /// (`name`: the configuration's file name stem on `profile` with several configurations,
     /// else `None`: the option's PATH is the file).
-    pub fn write(self, _args: &Args, _name: Option<&str>) -> Result<()> {
+    pub fn write(self, args: &Args, name: Option<&str>) -> Result<()> {
+        if let (Some(mut t), Some(path)) = (self.timeline, args.timeline.as_ref()) {
+            let file = output(path, name, "json")?;
+            let (n, dropped) = t.len();
+            let mb = mclsim::timeline::estimate(&t) as f64 / 1e6;
+            let cut = if dropped > 0 {
+                format!(" ({dropped} more dropped past {MAX_EVENTS}: narrow --timeline-window)")
+            } else {
+                String::new()
+            };
+            eprintln!(
+                "timeline: {n} events{cut}, about {mb:.1} MB -> {}",
+                file.display()
+            );
+            let f = std::fs::File::create(&file)
+                .with_context(|| format!("cannot write the timeline {}", file.display()))?;
+            let mut w = std::io::BufWriter::new(f);
+            t.write(&mut w)
+                .and_then(|_| std::io::Write::flush(&mut w))
+                .with_context(|| format!("cannot write the timeline {}", file.display()))?;
+        }
         Ok(())
     }
 }

@@ -122,6 +122,7 @@ fn test_ram_size(s: &str) -> Result<u32, String> {
 }
 
 pub fn main(a: Args) -> Result<i32> {
+    a.observe.check(1)?;
     let (name, bytes) = match &a.program {
         Some(p) => (
             p.display().to_string(),
