@@ -194,9 +194,9 @@ pub fn estimate(t: &Timeline) -> u64 {
 
 /// Write the trace (events sorted by the caller).
 pub(super) fn write(t: &Timeline, out: &mut dyn Write) -> std::io::Result<()> {
-    write!(
+    writeln!(
         out,
-        "{{\"displayTimeUnit\":\"ns\",\"otherData\":{},\"traceEvents\":[\n",
+        "{{\"displayTimeUnit\":\"ns\",\"otherData\":{},\"traceEvents\":[",
         other(t)
     )?;
     let mut first = true;
