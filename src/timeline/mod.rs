@@ -199,6 +199,24 @@ struct Core {
     shown: bool,
 }
 
+/// What a core was at its last instruction seen.
+#[derive(Clone, Copy)]
+struct Last {
+    cycle: u64,
+    counters: Counters,
+    slept: Option<Wait>,
+}
+
+impl Core {
+    fn last(&self) -> Last {
+        Last {
+            cycle: self.cycle,
+            counters: self.counters,
+            slept: self.slept,
+        }
+    }
+}
+
 /// The timeline observer (see the module docs).
 pub struct Timeline {
     opts: Options,
@@ -370,7 +388,7 @@ impl Observer for Timeline {
         let c = r.core;
         self.grow(view.harts.len());
         let h = &view.harts[c];
-        let prev = self.cores[c].clone();
+        let prev = self.cores[c].last();
         let slept = h.counters.sleep - prev.counters.sleep;
         if slept > 0 {
             match prev.slept {
@@ -432,7 +450,7 @@ impl Observer for Timeline {
         self.grow(outcome.cores.len());
         self.cycles = outcome.cycles();
         for (c, s) in outcome.cores.iter().enumerate() {
-            let prev = self.cores[c].clone();
+            let prev = self.cores[c].last();
             // What the core did after its last instruction (accesses made at the end, a sleep
             // the run ended in).
             let slept = s.counters.sleep - prev.counters.sleep;
