@@ -12,6 +12,7 @@
 pub mod c_header;
 pub mod eval;
 pub mod firmware;
+pub mod flame;
 pub mod input;
 pub mod mcl;
 pub mod memory;

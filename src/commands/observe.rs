@@ -5,26 +5,98 @@
 //! too; with several it names a directory (created if missing) holding one file per
 //! configuration, named after it.
 
-use anyhow::Result;
+use anyhow::{bail, Context, Result};
 use emulator::observe::Fanout;
+use mclsim::flame::folded::Cores;
+use std::path::{Path, PathBuf};
 
 /// The watching options (flattened into `run` and `profile`).
 #[derive(clap::Args, Clone, Debug, Default)]
-pub struct Args {}
+pub struct Args {
+    /// Write the cycles by call stack as collapsed stacks (`frame;frame COUNT` lines, Brendan
+    /// Gregg's folded format that inferno and speedscope read) to PATH.
+    #[arg(long, value_name = "PATH")]
+    pub folded: Option<PathBuf>,
+    /// Write the cycles by call stack as an SVG flame graph (inferno) to PATH.
+    #[arg(long, value_name = "PATH")]
+    pub flamegraph: Option<PathBuf>,
+    /// Stacks of the profile by function: each (one set per core, rooted at `core N`) or merged
+    /// (all cores in one set). Given alone, the profile goes only into --json.
+    #[arg(long, value_name = "MODE", value_parser = flame_cores,
+          help = "Stacks of the profile by function: each (one set per core, rooted at `core N`;                   the default) or merged (all cores in one set); given alone, it turns the                   profile on for --json only")]
+    pub flame_cores: Option<Cores>,
+}
+
+/// Parse `--flame-cores`: each or merged.
+fn flame_cores(s: &str) -> Result<Cores, String> {
+    match s {
+        "each" => Ok(Cores::Each),
+        "merged" => Ok(Cores::Merged),
+        _ => Err("the stacks are `each` (one set per core) or `merged` (all cores)".into()),
+    }
+}
+
+/// A PATH option's file for a configuration (`name`: see [`Watch::write`]).
+fn output(path: &Path, name: Option<&str>, ext: &str) -> Result<PathBuf> {
+    Ok(match name {
+        None => path.to_path_buf(),
+        Some(n) => {
+            std::fs::create_dir_all(path)
+                .with_context(|| format!("cannot create the directory {}", path.display()))?;
+            path.join(format!("{n}.{ext}"))
+        }
+    })
+}
 
 impl Args {
     /// True if any option asks for an observer.
     pub fn any(&self) -> bool {
-        false
+        self.flame()
+    }
+
+    /// True if the profile by function is on.
+    pub fn flame(&self) -> bool {
+        self.folded.is_some() || self.flamegraph.is_some() || self.flame_cores.is_some()
     }
 
     /// Check the options before any run (bad paths, windows): one error, nothing run.
-    pub fn check(&self, _configurations: usize) -> Result<()> {
+    pub fn check(&self, configurations: usize) -> Result<()> {
+        let paths = [
+            ("--folded", &self.folded),
+            ("--flamegraph", &self.flamegraph),
+        ];
+        for (option, path) in paths {
+            let Some(p) = path else { continue };
+            if configurations > 1 {
+                if p.exists() && !p.is_dir() {
+                    bail!(
+                        "{option} {}: with {configurations} configurations PATH is a directory                          (one file per configuration), and this is a file",
+                        p.display()
+                    );
+                }
+            } else if p.is_dir() {
+                bail!(
+                    "{option} {}: is a directory (PATH is the file)",
+                    p.display()
+                );
+            } else if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty()) {
+                if !dir.is_dir() {
+                    bail!("{option} {}: no directory {}", p.display(), dir.display());
+                }
+            }
+        }
+        if let (Some(a), Some(b)) = (&self.folded, &self.flamegraph) {
+            if a == b {
+                bail!(
+                    "--folded and --flamegraph name the same PATH {}",
+                    a.display()
+                );
+            }
+        }
         Ok(())
     }
 }
 
-#[allow(dead_code)] // read by the observers that come next
 /// What one run is, for the observers' output: the program's ELF image (symbols) and a label.
 pub struct Subject<'a> {
     /// The ELF file's bytes.
@@ -32,27 +104,78 @@ pub struct Subject<'a> {
     /// The instruction set it runs in.
     pub isa: emulator::isa::profile::Isa,
     /// The cluster clock, Hz (timestamps shown in ns).
+    #[allow(dead_code)] // read by the timeline
     pub clock_hz: f64,
+    /// What runs, for titles: the program (run) or the configuration (profile).
+    pub label: &'a str,
 }
 
 /// The observers of one run, built from [`Args`].
 #[derive(Default)]
-pub struct Watch {}
+pub struct Watch {
+    /// The profile by function, and the title of its flame graph.
+    flame: Option<(mclsim::flame::Flame, String)>,
+}
 
 impl Watch {
     /// The observers `args` asks for, for a run of `subject` whose outputs go to the files
     /// `paths` gives (see [`Args`]).
-    pub fn new(_args: &Args, _subject: &Subject<'_>) -> Result<Watch> {
-        Ok(Watch {})
+    pub fn new(args: &Args, subject: &Subject<'_>) -> Result<Watch> {
+        let flame = if args.flame() {
+            let cores = args.flame_cores.unwrap_or_default();
+            let title = format!(
+                "{} ({}): cycles by call stack, {} core{}",
+                subject.label,
+                subject.isa.name(),
+                cores.name(),
+                if cores == Cores::Each { "" } else { "s" },
+            );
+            Some((
+                mclsim::flame::Flame::new(subject.elf).map_err(anyhow::Error::msg)?,
+                title,
+            ))
+        } else {
+            None
+        };
+        Ok(Watch { flame })
     }
 
     /// Add the observers to `fan`.
-    pub fn attach<'a>(&'a mut self, _fan: &mut Fanout<'a>) {}
+    pub fn attach<'a>(&'a mut self, fan: &mut Fanout<'a>) {
+        if let Some((f, _)) = &mut self.flame {
+            fan.observers.push(f);
+        }
+    }
+
+    /// After the run: what goes into `--json` (the `flame` field: the profile by function),
+    /// if anything.
+    pub fn json(&self, args: &Args) -> Option<(&'static str, serde_json::Value)> {
+        let (f, _) = self.flame.as_ref()?;
+        Some((
+            "flame",
+            f.profile().json(args.flame_cores.unwrap_or_default()),
+        ))
+    }
 
     /// After the run (the observers saw its end in `Observer::finish`): write the outputs
     /// (`name`: the configuration's file name stem on `profile` with several configurations,
     /// else `None`: the option's PATH is the file).
-    pub fn write(self, _args: &Args, _name: Option<&str>) -> Result<()> {
+    pub fn write(self, args: &Args, name: Option<&str>) -> Result<()> {
+        if let Some((f, title)) = &self.flame {
+            let cores = args.flame_cores.unwrap_or_default();
+            let profile = f.profile();
+            if let Some(p) = &args.folded {
+                let p = output(p, name, "folded")?;
+                std::fs::write(&p, profile.text(cores))
+                    .with_context(|| format!("cannot write {}", p.display()))?;
+            }
+            if let Some(p) = &args.flamegraph {
+                let p = output(p, name, "svg")?;
+                let svg = mclsim::flame::render::svg(&profile.folded(cores), title)
+                    .context("cannot draw the flame graph")?;
+                std::fs::write(&p, svg).with_context(|| format!("cannot write {}", p.display()))?;
+            }
+        }
         Ok(())
     }
 }

@@ -192,7 +192,7 @@ pub fn main(a: Args) -> Result<i32> {
             .expect("valid template"),
     );
     let start = std::time::Instant::now();
-    let results: Vec<(usize, Case, Measured)> = cases
+    let results: Vec<(usize, Case, Measured, Option<(&str, serde_json::Value)>)> = cases
         .par_iter()
         .map(|(g, c)| {
             let isa = groups[*g].isa;
@@ -204,35 +204,42 @@ pub fn main(a: Args) -> Result<i32> {
                 )
             };
             let watched = a.observe.any();
-            let name = |case: &Case| (total > 1).then(|| config_name(&groups[*g], case));
+            let name = |case: &Case| config_name(&groups[*g], case);
             let m = if groups[*g].placement == Placement::Auto {
                 // Watched: the winner once more, with the observers.
                 auto(c, &cap_of(isa), isa).map_err(fail).and_then(|(w, m)| {
+                    let mut json = None;
                     if watched {
-                        watch(&a.observe, &w, isa, name(&w).as_deref())
-                            .map_err(|e| fail(e.to_string()))?;
+                        json = watch(&a.observe, &w, isa, &name(&w), total > 1)
+                            .map_err(|e| fail(e.to_string()))?
+                            .1;
                     }
-                    Ok((w, m))
+                    Ok((w, m, json))
                 })
             } else if watched {
-                watch(&a.observe, c, isa, name(c).as_deref())
+                watch(&a.observe, c, isa, &name(c), total > 1)
                     .map_err(|e| fail(e.to_string()))
-                    .map(|m| (*c, m))
+                    .map(|(m, json)| (*c, m, json))
             } else {
                 measure_on(c, isa)
                     .map_err(|e| fail(e.to_string()))
-                    .map(|m| (*c, m))
+                    .map(|m| (*c, m, None))
             };
             bar.inc(1);
-            m.map(|(c, m)| (*g, c, m))
+            m.map(|(c, m, json)| (*g, c, m, json))
         })
         .collect::<Result<_>>()?;
+    // The observers' JSON (the profile by function) goes into each configuration's total row.
+    let (results, watched): (Vec<(usize, Case, Measured)>, Vec<_>) = results
+        .into_iter()
+        .map(|(g, c, m, json)| ((g, c, m), json))
+        .unzip();
     bar.finish_and_clear();
     let host = start.elapsed().as_secs_f64();
     let ns = |cycles: f64, c: &Case| cycles * cost_models::NS_PER_CYCLE / c.particles as f64;
     if a.json || a.json_lines {
         let mut rows = Vec::new();
-        for (g, c, m) in &results {
+        for ((g, c, m), watched) in results.iter().zip(&watched) {
             let names = paper::STEPS.iter().chain(["total"].iter());
             let cycles = [m.steps[0], m.steps[1], m.steps[2], m.steps[3], m.total];
             for (k, (step, &cy)) in names.zip(cycles.iter()).enumerate() {
@@ -241,12 +248,16 @@ pub fn main(a: Args) -> Result<i32> {
                 } else {
                     paper::table_i_total(c.particles, c.cores)
                 };
-                rows.push(json!({
+                let mut row = json!({
                     "isa": groups[*g].isa.name(), "particles": c.particles, "cores": c.cores, "variant": c.variant.name(),
                     "placement": placement_name(c.placement), "layout": c.layout.name(),
                     "beams_per_sensor": c.beams / 2, "beams": c.beams, "obs_model": c.obs_model.name(), "step": step,
                     "cycles": cy, "ns_per_particle": ns(cy, c), "paper_ns_per_particle": paper,
-                }));
+                });
+                if let (4, Some((key, value))) = (k, watched) {
+                    row[*key] = value.clone();
+                }
+                rows.push(row);
             }
         }
         shard::print("profile", a.shard, total, &rows, a.json_lines)?;
@@ -286,13 +297,21 @@ fn config_name(g: &Group, c: &Case) -> String {
     )
 }
 
-/// Run `c` on `isa` with the observers `args` asks for, write their outputs (`name`: see
-/// `observe::Watch::write`) and return the figures (those of the run unwatched).
-fn watch(args: &super::observe::Args, c: &Case, isa: Isa, name: Option<&str>) -> Result<Measured> {
+/// Run `c` on `isa` with the observers `args` asks for, write their outputs (to files named
+/// `name` when `several` configurations run: see `observe::Watch::write`) and return the
+/// figures (those of the run unwatched) and what the observers add to `--json`.
+fn watch(
+    args: &super::observe::Args,
+    c: &Case,
+    isa: Isa,
+    name: &str,
+    several: bool,
+) -> Result<(Measured, Option<(&'static str, serde_json::Value)>)> {
     let subject = super::observe::Subject {
         elf: mclsim::firmware::elf(isa),
         isa,
         clock_hz: cost_models::CLOCK_HZ,
+        label: name,
     };
     let mut w = super::observe::Watch::new(args, &subject)?;
     let m = {
@@ -300,8 +319,9 @@ fn watch(args: &super::observe::Args, c: &Case, isa: Isa, name: Option<&str>) ->
         w.attach(&mut fan);
         measure_observed(c, isa, Some(&mut fan)).map_err(|e| anyhow::anyhow!("{e}"))?
     };
-    w.write(args, name)?;
-    Ok(m)
+    let json = w.json(args);
+    w.write(args, several.then_some(name))?;
+    Ok((m, json))
 }
 
 /// `--placement auto` on `isa`: the fastest placement that fits, measured (the corev firmware:

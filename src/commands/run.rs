@@ -155,6 +155,7 @@ pub fn main(a: Args) -> Result<i32> {
         elf: &bytes,
         isa: a.isa,
         clock_hz: cost_models::CLOCK_HZ,
+        label: &name,
     };
     let mut watch = super::observe::Watch::new(&a.observe, &subject)?;
     let start = std::time::Instant::now();
@@ -177,6 +178,7 @@ pub fn main(a: Args) -> Result<i32> {
         w.flush()?;
         o
     };
+    let watched = watch.json(&a.observe);
     watch.write(&a.observe, None)?;
     let host_seconds = start.elapsed().as_secs_f64();
     if let Some((path, mut file, (begin, end))) = signature {
@@ -191,6 +193,9 @@ pub fn main(a: Args) -> Result<i32> {
         let mut v = to_json(&name, &outcome);
         v["host_seconds"] = json!(host_seconds);
         v["isa"] = json!(a.isa.name());
+        if let Some((key, value)) = watched {
+            v[key] = value;
+        }
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         print_table(&name, program.entry, &outcome);
