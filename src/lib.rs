@@ -10,6 +10,7 @@
 //! localization accuracy like the paper's section IV-B).
 
 pub mod c_header;
+pub mod diff;
 pub mod eval;
 pub mod firmware;
 pub mod flame;

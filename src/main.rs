@@ -47,6 +47,9 @@ enum Command {
     /// CI performance gate: rerun a baseline's configurations and fail on a cycle regression.
     #[command(after_help = commands::values::GRAMMAR)]
     Gate(commands::gate::Args),
+    /// Compare two runs (--json of run, profile or placement): steps, functions, stall causes.
+    #[command(after_help = commands::values::GRAMMAR)]
+    Diff(commands::diff::Args),
     /// Join the JSON of the shards of a sweep (`--shard K/N`) into the unsharded result.
     #[command(after_help = commands::values::GRAMMAR)]
     Merge(commands::shard::MergeArgs),
@@ -99,6 +102,7 @@ fn main() {
         Command::FitSensors(a) => commands::fit_sensors::main(a),
         Command::ImportRecording(a) => commands::import_recording::main(a),
         Command::Merge(a) => commands::shard::merge(a),
+        Command::Diff(a) => commands::diff::main(a),
         Command::Gate(a) => commands::gate::main(a),
         Command::Memory(a) => commands::memory::main(a),
         Command::Power(a) => commands::power::main(a),

@@ -1,5 +1,6 @@
 //! One module per subcommand of the `mclsim` tool.
 
+pub mod diff;
 pub mod fit_sensors;
 pub mod gate;
 pub mod import_recording;
