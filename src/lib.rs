@@ -1,7 +1,8 @@
 //! mclsim: host-side glue between the GAP9 cluster emulator, the MCL kernels and their firmware.
 //!
 //! The command-line tool (`src/main.rs`) is a thin layer over the modules here: [`firmware`]
-//! (the bundled firmware image), [`input`] (bounded reading of input files), [`mcl`] (running
+//! (the bundled firmware image), [`flame`] (cycles by call stack: the profile by function),
+//! [`diff`] (the comparison of two runs' JSON), [`input`] (bounded reading of input files), [`mcl`] (running
 //! the filter on the emulated cluster or on the host), [`memory`] (the memory planner), [`placement`] (the placement
 //! study),
 //! [`profile`] (the Table I scenario), [`paper`] (the published figures), [`power`] (the cluster's

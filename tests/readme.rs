@@ -5,8 +5,9 @@
 mod common;
 use common::mclsim;
 
-const COMMANDS: [&str; 10] = [
+const COMMANDS: [&str; 11] = [
     "run",
+    "diff",
     "profile",
     "localize",
     "fit-sensors",

@@ -192,3 +192,43 @@ impl Stack {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn deep_recursion_is_bounded_and_unwinds() {
+        let mut tree = Tree::default();
+        let mut s = Stack::new(&mut tree, 0, Frame::Function(0));
+        for _ in 0..10_000 {
+            s.push(&mut tree, Frame::Function(1));
+        }
+        assert_eq!(s.depth(), MAX_DEPTH);
+        assert_eq!(tree.nodes[s.top()].frame, Frame::Deep);
+        assert_eq!(s.top_frame(&tree), None);
+        assert!(tree.nodes.len() <= MAX_DEPTH + 2);
+        for _ in 0..10_000 {
+            s.pop(&mut tree, Frame::Function(1));
+        }
+        // Back at the bottom function (the last return re-seeds it from the pc).
+        assert_eq!(s.depth(), 2);
+        s.pop(&mut tree, Frame::Function(7));
+        assert_eq!(
+            (s.depth(), s.top_frame(&tree)),
+            (2, Some(Frame::Function(7)))
+        );
+    }
+
+    #[test]
+    fn the_tree_is_bounded_whatever_the_calls() {
+        let mut tree = Tree::default();
+        let mut s = Stack::new(&mut tree, 0, Frame::Function(0));
+        // Distinct call paths: every push a new function, returns in between.
+        for k in 0..(2 * MAX_NODES) {
+            s.push(&mut tree, Frame::Function(k + 1));
+            s.pop(&mut tree, Frame::Function(0));
+        }
+        assert!(tree.nodes.len() <= MAX_NODES + 2, "{}", tree.nodes.len());
+    }
+}
