@@ -5,7 +5,7 @@
 //! `--folded`, `--flamegraph` or `--flame-cores`).
 
 use anyhow::{bail, Context, Result};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -24,7 +24,7 @@ pub struct Args {
     flamegraph: Option<PathBuf>,
 }
 
-fn side(path: &PathBuf) -> Result<mclsim::diff::Side> {
+fn side(path: &Path) -> Result<mclsim::diff::Side> {
     let text = mclsim::input::read_text(path, "a JSON output", mclsim::input::JSON_MAX)?;
     let v: serde_json::Value = serde_json::from_str(&text)
         .map_err(|e| anyhow::anyhow!("{}: not JSON: {e}", path.display()))?;

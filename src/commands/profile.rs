@@ -192,7 +192,7 @@ pub fn main(a: Args) -> Result<i32> {
             .expect("valid template"),
     );
     let start = std::time::Instant::now();
-    let results: Vec<(usize, Case, Measured, Option<(&str, serde_json::Value)>)> = cases
+    let results: Vec<(usize, Case, Measured, Watched)> = cases
         .par_iter()
         .map(|(g, c)| {
             let isa = groups[*g].isa;
@@ -297,6 +297,9 @@ fn config_name(g: &Group, c: &Case) -> String {
     )
 }
 
+/// What the observers of a run add to its `--json` row: (field, value).
+type Watched = Option<(&'static str, serde_json::Value)>;
+
 /// Run `c` on `isa` with the observers `args` asks for, write their outputs (to files named
 /// `name` when `several` configurations run: see `observe::Watch::write`) and return the
 /// figures (those of the run unwatched) and what the observers add to `--json`.
@@ -306,7 +309,7 @@ fn watch(
     isa: Isa,
     name: &str,
     several: bool,
-) -> Result<(Measured, Option<(&'static str, serde_json::Value)>)> {
+) -> Result<(Measured, Watched)> {
     let subject = super::observe::Subject {
         elf: mclsim::firmware::elf(isa),
         isa,

@@ -174,7 +174,6 @@ pub fn main(a: Args) -> Result<i32> {
             machine.run(Some(&mut fan))
         };
         drop(fan);
-        drop(tracer);
         w.flush()?;
         o
     };
