@@ -20,10 +20,10 @@ pub struct Args {
     /// Write the cycles by call stack as an SVG flame graph (inferno) to PATH.
     #[arg(long, value_name = "PATH")]
     pub flamegraph: Option<PathBuf>,
-    /// Stacks of the profile by function: each (one set per core, rooted at `core N`) or merged
-    /// (all cores in one set). Given alone, the profile goes only into --json.
-    #[arg(long, value_name = "MODE", value_parser = flame_cores,
-          help = "Stacks of the profile by function: each (one set per core, rooted at `core N`;                   the default) or merged (all cores in one set); given alone, it turns the                   profile on for --json only")]
+    /// Stacks of the profile by function: each (one set per core, rooted at `core N`; the
+    /// default) or merged (all cores in one set); given alone, it turns the profile on for
+    /// --json only.
+    #[arg(long, value_name = "MODE", value_parser = flame_cores)]
     pub flame_cores: Option<Cores>,
 }
 
