@@ -82,9 +82,30 @@ fn the_stacks_of_a_program_are_its_calls() {
         .find(|f| f["function"] == "main")
         .unwrap();
     assert_eq!(main["total_cycles"], 9 + 5 + 2 + 3 + 2 + 4);
-    let svg = std::fs::read_to_string(&svg).unwrap();
-    assert!(svg.starts_with("<?xml") && svg.contains("handler"), "{svg}");
-    assert!(svg.contains("cycles by call stack"));
+    let svg_bytes = std::fs::read(&svg).unwrap();
+    let text_svg = String::from_utf8_lossy(&svg_bytes);
+    assert!(
+        text_svg.starts_with("<?xml") && text_svg.contains("handler"),
+        "{text_svg}"
+    );
+    assert!(text_svg.contains("cycles by call stack"));
+    // The same run writes the same bytes.
+    let (folded2, svg2) = (tmp("calls2.folded"), tmp("calls2.svg"));
+    let again = mclsim(&[
+        "run",
+        elf.to_str().unwrap(),
+        "--functional",
+        "--folded",
+        folded2.to_str().unwrap(),
+        "--flamegraph",
+        svg2.to_str().unwrap(),
+    ]);
+    assert!(again.status.success());
+    assert_eq!(std::fs::read(&svg2).unwrap(), svg_bytes);
+    assert_eq!(
+        std::fs::read(&folded2).unwrap(),
+        std::fs::read(&folded).unwrap()
+    );
 }
 
 #[test]
