@@ -439,9 +439,11 @@ fn table(out: &mut String, what: &str, rows: &[Value], limit: usize) {
     ));
     for r in rows.iter().take(limit) {
         let f = |k: &str| r[k].as_f64().unwrap_or(0.0);
-        let pct = r["percent"]
-            .as_f64()
-            .map_or("new".to_string(), |p| format!("{p:+.1}%"));
+        let pct = match r["percent"].as_f64() {
+            Some(p) => format!("{p:+.1}%"),
+            None if f("after") == 0.0 => "-".to_string(),
+            None => "new".to_string(),
+        };
         out.push_str(&format!(
             "  {:<w$} {:>12} {:>12} {:>12} {:>8}\n",
             r["name"].as_str().unwrap_or(""),

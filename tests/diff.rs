@@ -158,6 +158,41 @@ fn two_runs_compare_by_cores_and_regions() {
 }
 
 #[test]
+fn two_placement_studies_compare_placement_by_placement() {
+    let args = [
+        "placement",
+        "--particles",
+        "256",
+        "--cores",
+        "8",
+        "--steps",
+        "1",
+    ];
+    let (a, av) = json_of("aos.json", &args);
+    let (b, _) = json_of("soa.json", &[&args[..], &["--layout", "soa"]].concat());
+    let out = mclsim(&["diff", a.to_str().unwrap(), b.to_str().unwrap(), "--json"]);
+    assert!(out.status.success(), "{}", text(&out));
+    let d: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let fits = av
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["fits"] == true)
+        .count();
+    let pairs = d["pairs"].as_array().unwrap();
+    assert_eq!(pairs.len(), fits);
+    for p in pairs {
+        assert_eq!(p["differs"]["layout"], serde_json::json!(["aos", "soa"]));
+        assert_eq!(p["first"]["placement"], p["second"]["placement"]);
+        assert!(p["steps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|s| s["name"] == "total"));
+    }
+}
+
+#[test]
 fn diff_rejects_what_it_cannot_compare() {
     let garbage = tmp("garbage.json");
     std::fs::write(&garbage, "not json {").unwrap();
