@@ -7,6 +7,7 @@
 
 use anyhow::{bail, Context, Result};
 use emulator::observe::Fanout;
+use mclsim::flame::folded::Cores;
 use mclsim::timeline::{Timeline, Window, MAX_EVENTS};
 use std::path::{Path, PathBuf};
 
@@ -30,18 +31,59 @@ pub struct Args {
     #[arg(long, value_name = "CYCLES", default_value_t = 1000, requires = "timeline",
           value_parser = clap::value_parser!(u64).range(1..=1_000_000_000))]
     pub timeline_sample: u64,
+    /// Write the cycles by call stack as collapsed stacks (`frame;frame COUNT` lines, Brendan
+    /// Gregg's folded format that inferno and speedscope read) to PATH.
+    #[arg(long, value_name = "PATH")]
+    pub folded: Option<PathBuf>,
+    /// Write the cycles by call stack as an SVG flame graph (inferno) to PATH.
+    #[arg(long, value_name = "PATH")]
+    pub flamegraph: Option<PathBuf>,
+    /// Stacks of the profile by function: each (one set per core, rooted at `core N`; the
+    /// default) or merged (all cores in one set); given alone, it turns the profile on for
+    /// --json only.
+    #[arg(long, value_name = "MODE", value_parser = flame_cores)]
+    pub flame_cores: Option<Cores>,
+}
+
+/// Parse `--flame-cores`: each or merged.
+fn flame_cores(s: &str) -> Result<Cores, String> {
+    match s {
+        "each" => Ok(Cores::Each),
+        "merged" => Ok(Cores::Merged),
+        _ => Err("the stacks are `each` (one set per core) or `merged` (all cores)".into()),
+    }
 }
 
 impl Args {
     /// True if any option asks for an observer.
     pub fn any(&self) -> bool {
-        self.timeline.is_some()
+        self.timeline.is_some() || self.flame()
+    }
+
+    /// True if the profile by function is on.
+    pub fn flame(&self) -> bool {
+        self.folded.is_some() || self.flamegraph.is_some() || self.flame_cores.is_some()
     }
 
     /// Check the options before any run (bad paths, windows): one error, nothing run.
     pub fn check(&self, configurations: usize) -> Result<()> {
-        if let Some(p) = &self.timeline {
-            check_path("--timeline", p, configurations)?;
+        let paths = [
+            ("--timeline", &self.timeline),
+            ("--folded", &self.folded),
+            ("--flamegraph", &self.flamegraph),
+        ];
+        for (option, path) in paths {
+            if let Some(p) = path {
+                check_path(option, p, configurations)?;
+            }
+        }
+        if let (Some(a), Some(b)) = (&self.folded, &self.flamegraph) {
+            if a == b {
+                bail!(
+                    "--folded and --flamegraph name the same PATH {}",
+                    a.display()
+                );
+            }
         }
         Ok(())
     }
@@ -88,18 +130,21 @@ fn output(path: &Path, name: Option<&str>, ext: &str) -> Result<PathBuf> {
 /// What one run is, for the observers' output: the program's ELF image (symbols) and a label.
 pub struct Subject<'a> {
     /// The ELF file's bytes.
-    #[allow(dead_code)] // read by the observers that come next
     pub elf: &'a [u8],
     /// The instruction set it runs in.
     pub isa: emulator::isa::profile::Isa,
     /// The cluster clock, Hz (timestamps shown in ns).
     pub clock_hz: f64,
+    /// What runs, for titles: the program (run) or the configuration (profile).
+    pub label: &'a str,
 }
 
 /// The observers of one run, built from [`Args`].
 #[derive(Default)]
 pub struct Watch {
     timeline: Option<Timeline>,
+    /// The profile by function, and the title of its flame graph.
+    flame: Option<(mclsim::flame::Flame, String)>,
 }
 
 impl Watch {
@@ -114,7 +159,23 @@ impl Watch {
                 firmware_regions: subject.elf == mclsim::firmware::elf(subject.isa),
             })
         });
-        Ok(Watch { timeline })
+        let flame = if args.flame() {
+            let cores = args.flame_cores.unwrap_or_default();
+            let title = format!(
+                "{} ({}): cycles by call stack, {} core{}",
+                subject.label,
+                subject.isa.name(),
+                cores.name(),
+                if cores == Cores::Each { "" } else { "s" },
+            );
+            Some((
+                mclsim::flame::Flame::new(subject.elf).map_err(anyhow::Error::msg)?,
+                title,
+            ))
+        } else {
+            None
+        };
+        Ok(Watch { timeline, flame })
     }
 
     /// Add the observers to `fan`.
@@ -122,6 +183,19 @@ impl Watch {
         if let Some(t) = self.timeline.as_mut() {
             fan.observers.push(t);
         }
+        if let Some((f, _)) = &mut self.flame {
+            fan.observers.push(f);
+        }
+    }
+
+    /// After the run: what goes into `--json` (the `flame` field: the profile by function),
+    /// if anything.
+    pub fn json(&self, args: &Args) -> Option<(&'static str, serde_json::Value)> {
+        let (f, _) = self.flame.as_ref()?;
+        Some((
+            "flame",
+            f.profile().json(args.flame_cores.unwrap_or_default()),
+        ))
     }
 
     /// After the run (the observers saw its end in `Observer::finish`): write the outputs
@@ -147,6 +221,21 @@ impl Watch {
             t.write(&mut w)
                 .and_then(|_| std::io::Write::flush(&mut w))
                 .with_context(|| format!("cannot write the timeline {}", file.display()))?;
+        }
+        if let Some((f, title)) = &self.flame {
+            let cores = args.flame_cores.unwrap_or_default();
+            let profile = f.profile();
+            if let Some(p) = &args.folded {
+                let p = output(p, name, "folded")?;
+                std::fs::write(&p, profile.text(cores))
+                    .with_context(|| format!("cannot write {}", p.display()))?;
+            }
+            if let Some(p) = &args.flamegraph {
+                let p = output(p, name, "svg")?;
+                let svg = mclsim::flame::render::svg(&profile.folded(cores), title)
+                    .context("cannot draw the flame graph")?;
+                std::fs::write(&p, svg).with_context(|| format!("cannot write {}", p.display()))?;
+            }
         }
         Ok(())
     }
