@@ -9,6 +9,7 @@ pub mod counters;
 pub mod csr;
 pub mod decode_cache;
 pub mod devices;
+pub mod gdb;
 pub mod hart;
 pub mod isa;
 pub mod loader;

@@ -62,6 +62,32 @@ pub struct Args {
     #[arg(long, value_name = "N", default_value_t = 4, requires = "signature",
           value_parser = signature_granularity)]
     signature_granularity: u32,
+    /// Debug the run with gdb: serve the GDB remote protocol on ADDR (PORT or HOST:PORT; PORT
+    /// alone listens on 127.0.0.1; port 0 picks a free one), wait for gdb to connect before the
+    /// run, one thread per core (`target remote ADDR` in gdb).
+    #[arg(long, value_name = "ADDR", value_parser = gdb_addr)]
+    gdb: Option<std::net::SocketAddr>,
+}
+
+/// Parse `--gdb`: PORT (on 127.0.0.1) or HOST:PORT.
+fn gdb_addr(s: &str) -> Result<std::net::SocketAddr, String> {
+    use std::net::{Ipv4Addr, SocketAddr, ToSocketAddrs};
+    let bad = || format!("`{s}` is not PORT or HOST:PORT (e.g. 1234 or 127.0.0.1:1234)");
+    if !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit()) {
+        let port: u16 = s.parse().map_err(|_| bad())?;
+        return Ok(SocketAddr::from((Ipv4Addr::LOCALHOST, port)));
+    }
+    if let Ok(a) = s.parse() {
+        return Ok(a);
+    }
+    match s.rsplit_once(':') {
+        Some((host, port)) if !host.is_empty() && port.parse::<u16>().is_ok() => s
+            .to_socket_addrs()
+            .ok()
+            .and_then(|mut a| a.next())
+            .ok_or_else(|| format!("cannot resolve the host of `{s}`")),
+        _ => Err(bad()),
+    }
 }
 
 /// Parse `--signature-granularity`: 4, 8 or 16 bytes per line.
@@ -157,12 +183,26 @@ pub fn main(a: Args) -> Result<i32> {
         clock_hz: cost_models::CLOCK_HZ,
     };
     let mut watch = super::observe::Watch::new(&a.observe, &subject)?;
+    let mut gdb = match a.gdb {
+        Some(addr) => {
+            let (listener, local) = emulator::gdb::listen(addr)
+                .with_context(|| format!("--gdb: cannot listen on {addr}"))?;
+            eprintln!("gdb: listening on {local} (target remote {local})");
+            let stream = emulator::gdb::accept(&listener)
+                .with_context(|| format!("--gdb: no connection on {local}"))?;
+            Some(emulator::gdb::Server::new(stream, exit_status))
+        }
+        None => None,
+    };
     let start = std::time::Instant::now();
     let outcome = {
         let stderr = std::io::stderr();
         let mut w = std::io::BufWriter::new(stderr.lock());
         let mut tracer = Tracer::new(&mut w, a.trace, a.trace_timing);
         let mut fan = Fanout::default();
+        if let Some(g) = gdb.as_mut() {
+            fan.observers.push(g);
+        }
         if a.trace || a.trace_timing {
             fan.observers.push(&mut tracer);
         }
@@ -173,11 +213,13 @@ pub fn main(a: Args) -> Result<i32> {
             machine.run(Some(&mut fan))
         };
         drop(fan);
-        drop(tracer);
         w.flush()?;
         o
     };
     watch.write(&a.observe, None)?;
+    if let Some(e) = gdb.as_ref().and_then(|g| g.error()) {
+        bail!("--gdb: {e}; the run ended there ({})", outcome.exit);
+    }
     let host_seconds = start.elapsed().as_secs_f64();
     if let Some((path, mut file, (begin, end))) = signature {
         let bytes = machine
