@@ -187,3 +187,101 @@ fn bad_addresses_are_refused() {
         );
     }
 }
+
+#[test]
+fn a_port_in_use_and_a_lost_connection_are_errors() {
+    let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = taken.local_addr().unwrap().port().to_string();
+    let out = mclsim()
+        .args(["run", ELF, "--gdb", &port])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.starts_with("error: --gdb: cannot listen on 127.0.0.1:"),
+        "{err}"
+    );
+    // A client that connects and goes away mid-session: the run ends with one error line.
+    let mut server = mclsim()
+        .args(["run", ELF, "--cores", "4", "--gdb", "0"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut err = BufReader::new(server.stderr.take().unwrap());
+    let mut line = String::new();
+    err.read_line(&mut line).unwrap();
+    let addr = line.split(' ').nth(3).unwrap().to_string();
+    {
+        use std::io::Write;
+        let mut s = std::net::TcpStream::connect(&addr).unwrap();
+        s.write_all(b"+$?#3f").unwrap();
+    }
+    let status = wait(&mut server, 60);
+    let mut rest = String::new();
+    err.read_to_string(&mut rest).unwrap();
+    assert_eq!(status.code(), Some(2), "{rest}");
+    assert!(
+        rest.starts_with("error: --gdb: the connection to gdb failed") && rest.lines().count() == 1,
+        "{rest}"
+    );
+}
+
+/// Send one packet (no-ack mode) and read one reply packet's data.
+fn exchange(s: &mut std::net::TcpStream, data: &[u8]) -> String {
+    use std::io::Write;
+    if !data.is_empty() {
+        let sum = data.iter().fold(0u8, |a, &b| a.wrapping_add(b));
+        s.write_all(&[b"$", data, format!("#{sum:02x}").as_bytes()].concat())
+            .unwrap();
+    }
+    let mut got = Vec::new();
+    let mut b = [0u8];
+    while !got.ends_with(b"#") || got.iter().filter(|&&c| c == b'$').count() == 0 {
+        s.read_exact(&mut b).unwrap();
+        got.push(b[0]);
+    }
+    let mut sum = [0u8; 2];
+    s.read_exact(&mut sum).unwrap();
+    let text = String::from_utf8(got).unwrap();
+    let start = text.find('$').unwrap();
+    text[start + 1..text.len() - 1].to_string()
+}
+
+#[test]
+fn an_interrupt_stops_a_running_program() {
+    use std::io::Write;
+    // With 5 cores core 0 waits for a fifth kernel that never comes: it runs until interrupted.
+    let mut server = mclsim()
+        .args(["run", ELF, "--cores", "5", "--gdb", "0"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut err = BufReader::new(server.stderr.take().unwrap());
+    let mut line = String::new();
+    err.read_line(&mut line).unwrap();
+    let addr = line.split(' ').nth(3).unwrap().to_string();
+    let mut s = std::net::TcpStream::connect(&addr).unwrap();
+    s.write_all(b"+").unwrap();
+    assert_eq!(exchange(&mut s, b"QStartNoAckMode"), "OK");
+    s.write_all(b"+").unwrap();
+    s.write_all(b"$vCont;c#a8").unwrap();
+    std::thread::sleep(Duration::from_millis(300));
+    s.write_all(b"\x03").unwrap();
+    let stop = exchange(&mut s, b"");
+    assert!(stop.starts_with("T02thread:"), "{stop}");
+    let info = exchange(&mut s, b"qThreadExtraInfo,1");
+    let info: Vec<u8> = (0..info.len() / 2)
+        .map(|k| u8::from_str_radix(&info[2 * k..2 * k + 2], 16).unwrap())
+        .collect();
+    let info = String::from_utf8(info).unwrap();
+    assert!(
+        info.starts_with("core 0, cycle ") && info.ends_with("running"),
+        "{info}"
+    );
+    s.write_all(b"$k#6b").unwrap();
+    let status = wait(&mut server, 60);
+    assert_eq!(status.code(), Some(1));
+}
