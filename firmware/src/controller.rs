@@ -2,9 +2,11 @@
 //! plan (`mailbox::plan`, the same function the host ran), places the map and the particles,
 //! forks one task per update to the workers, writes the per-update outputs, and reports.
 //!
-//! Robust observation model: the likelihood table of each update's sigma is built by the
-//! controller, the first at start-up (region 6), each next one while the workers run the update
-//! before it (two buffers, [`Tables`]); with a fixed sigma one table serves the whole run.
+//! Robust observation model: the cost map of each update's sigma (`kernels::robust::CostMap`:
+//! the likelihood table of the sigma, built into the controller's scratch table in L1, mapped
+//! over the distance map's cells) is built by the controller, the first at start-up (region 6),
+//! each next one while the workers run the update before it (two buffers, [`CostMaps`], in the
+//! arena of the map: `mailbox::plan`); with a fixed sigma one cost map serves the whole run.
 //!
 //! Per update s (region 5 on the controller): read `steps_in[s]`, scale its beams to grid units
 //! into L1 (`observation::to_grid_beams`; one copy per worker, see `mailbox::plan`), build the [`StepTask`] with the random keys
@@ -22,7 +24,7 @@ use kernels::params::Anneal;
 use kernels::recovery::{Averages, Recovery};
 use kernels::resampling::Plan;
 use kernels::rng::Rng;
-use kernels::robust::{fill, TableCell, TableSpec};
+use kernels::robust::{cost_map_fill, fill, CostMap, TableModel, TableSpec};
 use kernels::variant::{Fp16Qm, Fp32, Fp32Qm, Variant, VariantTypes};
 use mailbox::plan::{plan, Capacity, Layout, PlanError, Shape};
 use mailbox::records::{BeamIn, StepIn, StepOut};
@@ -34,32 +36,29 @@ use crate::image::{self, L1_ARENA_SIZE, L2_ARENA_SIZE};
 use crate::step::{step_entry, StepResults, StepTask};
 use crate::{dma, hw, team};
 
-/// The robust model's likelihood tables: two buffers of `C::TABLE_LEN` bytes in L1 and the
-/// sigma each holds (NaN: none). The update's table is the one that holds its sigma;
-/// [`Tables::prepare`] builds the next sigma's into the other buffer, which no worker reads
-/// (the controller runs it during the fork of the update before). With a fixed sigma the one
-/// table built at start-up serves every update.
-struct Tables {
+/// The robust model's cost maps: two buffers of w h + 1 bytes (in the arena of the map), the
+/// scratch table they are built through (L1) and the sigma each holds (NaN: none). The update's
+/// cost map is the one that holds its sigma; [`CostMaps::prepare`] builds the next sigma's into
+/// the other buffer, which no worker reads (the controller runs it during the fork of the update
+/// before). With a fixed sigma the one cost map built at start-up serves every update.
+struct CostMaps {
     at: [u32; 2],
+    table: u32,
     sigma: [f32; 2],
     cur: usize,
 }
 
-impl Tables {
-    fn new<C: TableCell>(robust: bool, base: u32) -> Tables {
-        let at = if robust {
-            [base, base + C::TABLE_LEN as u32]
-        } else {
-            [0, 0]
-        };
-        Tables {
-            at,
+impl CostMaps {
+    fn new(robust: bool, at: [u32; 2], table: u32) -> CostMaps {
+        CostMaps {
+            at: if robust { at } else { [0, 0] },
+            table,
             sigma: [f32::NAN; 2],
             cur: 0,
         }
     }
 
-    /// Make sure a buffer holds the table of `sigma`, building it in the buffer not in use.
+    /// Make sure a buffer holds the cost map of `sigma`, building it in the buffer not in use.
     fn prepare<C: DistanceCell>(&mut self, sigma: f32, density: f32, map: &DistanceMap<'_, C>) {
         let held = |k: usize| self.sigma[k].to_bits() == sigma.to_bits();
         if self.at[0] == 0 || held(0) || held(1) {
@@ -70,13 +69,18 @@ impl Tables {
         } else {
             self.cur ^ 1
         };
-        // SAFETY: the plan sized two tables at `at`; no worker reads buffer k (module docs).
-        let out = unsafe { from_raw_parts_mut(self.at[k] as *mut u8, C::TABLE_LEN) };
-        fill::<C>(&TableSpec::new(sigma, density, map), 0, out);
+        let spec = TableSpec::new(sigma, density, map);
+        // SAFETY: the plan sized the table and two cost maps there; only the controller uses
+        // the table, and no worker reads cost map k (struct docs).
+        let table = unsafe { from_raw_parts_mut(self.table as *mut u8, C::TABLE_LEN) };
+        fill::<C>(&spec, 0, table);
+        let n = CostMap::storage_len(map.geometry());
+        let out = unsafe { from_raw_parts_mut(self.at[k] as *mut u8, n) };
+        cost_map_fill(&TableModel::new(table, &spec), map, 0, out);
         self.sigma[k] = sigma;
     }
 
-    /// The address of the table of `sigma` (0 for Eq. 1), built now if no buffer holds it.
+    /// The address of the cost map of `sigma` (0 for Eq. 1), built now if no buffer holds it.
     fn current<C: DistanceCell>(
         &mut self,
         sigma: f32,
@@ -221,13 +225,17 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
     };
     let mut averages = Averages::default();
     team::configure(shape.cores);
-    // The robust model's two tables (`Tables`): the first is built here, each next one while
-    // the workers run the update before it.
+    // The robust model's two cost maps (`CostMaps`): the first is built here, each next one
+    // while the workers run the update before it.
     let sigma_of = |s: u32| anneal.sigma(cfg.sigma_obs, cfg.first_step.wrapping_add(s));
-    let mut tables = Tables::new::<V::Cell>(shape.robust, l1 + layout.table.offset);
+    let cost_at = match shape.map_at {
+        MapPlacement::L1 => layout.l1_cost_maps.map(|c| l1 + c.offset),
+        MapPlacement::L2 => layout.l2_cost_maps.map(|c| l2 + c.offset),
+    };
+    let mut costs = CostMaps::new(shape.robust, cost_at, l1 + layout.table.offset);
     if shape.robust && shape.steps > 0 {
         region_begin(regions::TRANSFER);
-        tables.prepare::<V::Cell>(sigma_of(0), cfg.rand_density, &map);
+        costs.prepare::<V::Cell>(sigma_of(0), cfg.rand_density, &map);
         region_end(regions::TRANSFER);
     }
 
@@ -255,7 +263,7 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
             unsafe { from_raw_parts_mut(copy as *mut GridBeam, nb) }.copy_from_slice(out);
         }
         let sigma = sigma_of(s);
-        let table = tables.current::<V::Cell>(sigma, cfg.rand_density, &map);
+        let cost_map = costs.current::<V::Cell>(sigma, cfg.rand_density, &map);
         let task = StepTask {
             n: shape.particles,
             cores: shape.cores,
@@ -272,8 +280,8 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
             geometry: shape.geometry,
             r_max: shape.r_max,
             model: ObservationModel::new(sigma, &map),
-            table,
-            table_spec: TableSpec::new(sigma, cfg.rand_density, &map),
+            cost_map,
+            nats_per_unit: TableSpec::new(sigma, cfg.rand_density, &map).nats_per_unit,
             beams: grid,
             beam_stride: layout.beam_stride,
             n_beams: input.beams,
@@ -289,7 +297,7 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
         };
         team::start(step_entry::<V>, addr_of!(task) as u32);
         if s + 1 < shape.steps {
-            tables.prepare::<V::Cell>(sigma_of(s + 1), cfg.rand_density, &map);
+            costs.prepare::<V::Cell>(sigma_of(s + 1), cfg.rand_density, &map);
         }
         team::join();
         // SAFETY: worker 0 wrote the results before the join.

@@ -5,7 +5,7 @@
 //! | region | phase | who |
 //! |---|---|---|
 //! | 2 motion | `motion::predict` on the worker's particles (`core_particles`) | every worker |
-//! | 1 observation | `robust::weigh_with` (Eq. 1, or the robust model's table the controller built) on the same particles | every worker |
+//! | 1 observation | `robust::weigh_with` (Eq. 1, or the robust model's cost map the controller built) on the same particles | every worker |
 //! | 3 resampling | `resampling::block_sums` of the worker's blocks (`core_blocks`) | every worker |
 //! | | `Plan::new`: exclusive prefix, total, offset | worker 0 |
 //! | | `draw_by_destination` on `core_share`, or `draw_by_source` on the worker's blocks, into the back set | every worker |
@@ -51,7 +51,7 @@ use kernels::pose::{self, PoseSums};
 use kernels::recovery::{self, Averages, Recovery};
 use kernels::resampling::{self, Plan};
 use kernels::rng::StepRng;
-use kernels::robust::{self, Likelihood, TableModel, TableSpec};
+use kernels::robust::{self, CostMap, Likelihood};
 use kernels::variant::VariantTypes;
 use mailbox::{regions, ParticleLayout};
 
@@ -91,11 +91,11 @@ pub struct StepTask {
     pub r_max: f32,
     /// Observation model constants (Eq. 1).
     pub model: ObservationModel,
-    /// Address of the robust model's likelihood table in L1 (complete, built by the
-    /// controller); 0 = Eq. 1.
-    pub table: u32,
-    /// What the table was computed from (its index scale and unit).
-    pub table_spec: TableSpec,
+    /// Address of the robust model's cost map (w h + 1 bytes, complete, built by the
+    /// controller; in the arena of the map); 0 = Eq. 1.
+    pub cost_map: u32,
+    /// Nats per unit of the cost map (`TableSpec::nats_per_unit`).
+    pub nats_per_unit: f32,
     /// Address of this update's beams in grid units (worker k's copy at `k beam_stride`).
     pub beams: u32,
     /// Bytes between the workers' copies of the beams.
@@ -260,13 +260,17 @@ fn observe<E: Real, C: DistanceCell, L: SetLayout<E>>(
     map: &DistanceMap<'_, C>,
     beams: &[GridBeam],
 ) {
-    let lik = if t.table == 0 {
+    let lik = if t.cost_map == 0 {
         Likelihood::Gaussian(t.model)
     } else {
-        // SAFETY: the controller built the table before the fork and does not write it during
-        // the task.
-        let table = unsafe { from_raw_parts(t.table as *const u8, C::TABLE_LEN) };
-        Likelihood::Robust(TableModel::new(table, &t.table_spec))
+        let n = CostMap::storage_len(&t.geometry);
+        // SAFETY: the controller built the cost map before the fork and does not write it
+        // during the task.
+        let cells = unsafe { from_raw_parts(t.cost_map as *const u8, n) };
+        match CostMap::new(t.geometry, cells, t.nats_per_unit) {
+            Ok(c) => Likelihood::Robust(c),
+            Err(_) => unreachable!("the cost map has the map's storage length"),
+        }
     };
     if t.streamed {
         let weigh = |w: &mut L::Write<'_>| robust::weigh_with(w, map, beams, &lik);

@@ -7,7 +7,7 @@
 //! | phase | who | call |
 //! |---|---|---|
 //! | motion | every core, its particles | [`motion::predict`] on `front_window(core_particles)` |
-//! | observation | every core, its particles | [`robust::weigh_with`] (Eq. 1 or the robust table) on the same window |
+//! | observation | every core, its particles | [`robust::weigh_with`] (Eq. 1 or the robust cost map) on the same window |
 //! | weight sums | every core, its blocks | [`resampling::block_sums`] into `prefix[core_blocks]` |
 //! | pose sums | every core, its blocks | [`pose::block_pose_sums`] into `pose[core_blocks]` |
 //! | plan + pose | one core | [`resampling::Plan::new`], [`pose::combine`], recovery's [`Averages::update`] |
@@ -53,7 +53,7 @@ pub struct StepScratch<'a> {
 pub struct StepInput<'a, 'm, C> {
     /// The distance map.
     pub map: &'a DistanceMap<'m, C>,
-    /// The observation model for that map: Eq. 1's constants or the robust model's table
+    /// The observation model for that map: Eq. 1's constants or the robust model's cost map
     /// (`ObservationModel::new(..).into()` for the Gaussian model).
     pub model: Likelihood<'a>,
     /// The valid beams of this update, in grid units.

@@ -239,6 +239,36 @@ pub struct DistanceMap<'a, C> {
 /// the grid truncates to a non-positive integer.
 pub const GRID_OFFSET: f32 = 1.0;
 
+/// Shifted grid coordinates of world point (x, y) on `geometry` with `inv_resolution` =
+/// 1 / resolution (see [`GRID_OFFSET`]): [`DistanceMap::to_grid`], and the same for every grid
+/// of the map's geometry (`robust::CostMap`).
+#[inline(always)]
+pub fn grid_coords(geometry: &GridGeometry, inv_resolution: f32, x: f32, y: f32) -> (f32, f32) {
+    (
+        (x - geometry.origin_x) * inv_resolution + GRID_OFFSET,
+        (y - geometry.origin_y) * inv_resolution + GRID_OFFSET,
+    )
+}
+
+/// Storage index of the cell at shifted grid coordinates (gx, gy) on `geometry`; `sentinel`
+/// (width * height) outside the grid (including NaN): [`DistanceMap::index_grid`], and the same
+/// for every grid of the map's geometry (`robust::CostMap`).
+#[inline(always)]
+pub fn grid_index(geometry: &GridGeometry, sentinel: usize, gx: f32, gy: f32) -> usize {
+    let w = geometry.width;
+    let ix = trunc_i32(gx).wrapping_sub(1) as u32;
+    let iy = trunc_i32(gy).wrapping_sub(1) as u32;
+    let inside = (ix < w) & (iy < geometry.height);
+    let idx = iy.wrapping_mul(w).wrapping_add(ix) as usize;
+    // On rv32 (no conditional move) LLVM turns this select, and any mask trick written in
+    // its place, into one short forward branch: about 3 cycles per beam.
+    if inside {
+        idx
+    } else {
+        sentinel
+    }
+}
+
 impl<'a, C: DistanceCell> DistanceMap<'a, C> {
     /// Storage cells needed for a grid: width * height + 1 (the sentinel).
     pub fn storage_len(geometry: &GridGeometry) -> usize {
@@ -289,28 +319,14 @@ impl<'a, C: DistanceCell> DistanceMap<'a, C> {
     /// Shifted grid coordinates of a world point (see [`GRID_OFFSET`]).
     #[inline(always)]
     pub fn to_grid(&self, x: f32, y: f32) -> (f32, f32) {
-        (
-            (x - self.geometry.origin_x) * self.inv_resolution + GRID_OFFSET,
-            (y - self.geometry.origin_y) * self.inv_resolution + GRID_OFFSET,
-        )
+        grid_coords(&self.geometry, self.inv_resolution, x, y)
     }
 
     /// Storage index of the cell at shifted grid coordinates (gx, gy); the sentinel index
     /// width * height outside the grid (including NaN).
     #[inline(always)]
     pub fn index_grid(&self, gx: f32, gy: f32) -> usize {
-        let w = self.geometry.width;
-        let ix = trunc_i32(gx).wrapping_sub(1) as u32;
-        let iy = trunc_i32(gy).wrapping_sub(1) as u32;
-        let inside = (ix < w) & (iy < self.geometry.height);
-        let idx = iy.wrapping_mul(w).wrapping_add(ix) as usize;
-        // On rv32 (no conditional move) LLVM turns this select, and any mask trick written in
-        // its place, into one short forward branch: about 3 cycles per beam.
-        if inside {
-            idx
-        } else {
-            self.cells.len() - 1
-        }
+        grid_index(&self.geometry, self.cells.len() - 1, gx, gy)
     }
 
     /// The cell at shifted grid coordinates (gx, gy); the r_max sentinel outside the grid.

@@ -28,10 +28,8 @@
 //! annealing changes sigma per update, and a caller may keep the table while sigma stays the
 //! same, since every entry is a pure function of (sigma, r, r_max, entry index)). An entry is a
 //! cost in one byte: `round(-ll_k unit)`, with `unit` = [`MAX_COST`] / (ln(1 + r) - ln(r)) so
-//! that the largest cost, a beam no pose explains, is 254 ([`TableSpec`]); a beam costs one byte
-//! load and one integer add (u8 map: the cell is the byte's offset, as cheap as the Gaussian
-//! model's `q * q`), and a particle one conversion and one multiply before the `exp`, as the
-//! Gaussian model's u8 path. The rounding error is half a unit, cap / 508 nats per beam (0.009
+//! that the largest cost, a beam no pose explains, is 254 ([`TableSpec`]); the observation does
+//! not index the table per beam but reads the cost map built from it (below). The rounding error is half a unit, cap / 508 nats per beam (0.009
 //! nats with the defaults at sigma = 0.35 m, smaller than the u8 map's own quantization error,
 //! up to d r_max / (255 sigma^2) = 0.05 nats at d = 1 m).
 //!
@@ -52,13 +50,31 @@
 //! of f32 operations, so host and firmware build the same bits, and any split of the entries
 //! among cores gives the same table.
 //!
+//! **The cost map.** A beam's cost depends on the beam only through the distance-map cell it
+//! reads, so the table is folded into a grid once per sigma: [`cost_map_fill`] writes, for
+//! every storage cell k of the distance map (the grid, then the r_max sentinel that beams
+//! leaving the map read), `table[cell_k.table_index(lo)]`, a u8 grid of the map's geometry
+//! ([`CostMap`]) whose last cell is the cost of "outside the map" (the r_max entry). The
+//! observation kernel ([`weigh`]) reads it with the distance map's own bounds handling
+//! ([`crate::map::grid_index`]), so a beam reads exactly the entry it read in the table (the
+//! table weigh, [`weigh_table`], is kept as the reference: the same costs, the same u32 sum,
+//! the same bits). Any split of the cells among cores gives the same cost map.
+//!
 //! Cost per beam: the Gaussian model's end-point transform and bounds check, then one byte load
-//! of the table entry (u8 map: the cell is the index; f32 map: the cell's bits clamped, minus a
-//! base, shifted: integer operations) and one integer add. Per particle: one u32-to-f32 conversion, one
-//! multiply, one `exp`, as in the Gaussian model. Per table: [`fill`] costs one `exp` and one
-//! `ln` per entry (about 60 f32 operations).
+//! of the cost map and one integer add: the instructions of Eq. 1 on the u8 map (`lbu` + `mac`),
+//! fewer than Eq. 1 on the f32 map (`flw` + `fmadd.s`, an FPU chain), with no index arithmetic
+//! and no second, dependent load (the table form's f32 path clamped the cell's bits, subtracted
+//! a base, shifted, and loaded the entry). Per particle: one u32-to-f32 conversion, one
+//! multiply, one `exp`, as in the Gaussian model. Per sigma: [`fill`] costs one `exp` and one
+//! `ln` per table entry (about 60 f32 operations), [`cost_map_fill`] one map load, the index
+//! and one table load per cell.
+//!
+//! Memory: the table is `C::TABLE_LEN` bytes (256 u8 map, 1,025 f32 map), the cost map one byte
+//! per storage cell, w h + 1 ([`CostMap::storage_len`]): a quarter of the f32 map, as much as
+//! the u8 map. The firmware keeps one table (the controller's scratch) and two cost maps (this
+//! update's and the next's, `mailbox::plan`).
 
-use crate::map::{DistanceCell, DistanceMap};
+use crate::map::{grid_coords, grid_index, DistanceCell, DistanceMap, GridGeometry, MapError};
 
 use crate::math::{exp, ln, sincos, trunc_i32};
 use crate::observation::{self, GridBeam, ObservationModel};
@@ -269,9 +285,10 @@ impl<'a> TableModel<'a> {
     }
 }
 
-/// The exponent of one pose's likelihood under the robust model (<= 0).
+/// The exponent of one pose's likelihood under the robust model with the table (<= 0): the
+/// reference form of [`log_likelihood`] (the same bits), one table load per beam.
 #[inline(always)]
-pub fn log_likelihood<C: DistanceCell>(
+pub fn table_log_likelihood<C: DistanceCell>(
     pose: Pose,
     map: &DistanceMap<'_, C>,
     beams: &[GridBeam],
@@ -285,14 +302,16 @@ pub fn log_likelihood<C: DistanceCell>(
         let gy = py + (s * b.x + c * b.y);
         let i = map.lookup_grid(gx, gy).table_index(model.lo);
         debug_assert!(i < model.table.len());
-        // SAFETY: `table_index` is below C::TABLE_LEN and `weigh` checked the table's length.
+        // SAFETY: `table_index` is below C::TABLE_LEN and `weigh_table` checked the table's
+        // length.
         acc += unsafe { *model.table.get_unchecked(i) } as u32;
     }
     -(acc as f32 * model.nats_per_unit)
 }
 
-/// The robust observation kernel: `w <- w * exp(log_likelihood)` for every particle.
-pub fn weigh<P: ParticleWrite, C: DistanceCell>(
+/// The robust observation kernel with the table (the reference of [`weigh`], the same bits):
+/// `w <- w * exp(table_log_likelihood)` for every particle.
+pub fn weigh_table<P: ParticleWrite, C: DistanceCell>(
     parts: &mut P,
     map: &DistanceMap<'_, C>,
     beams: &[GridBeam],
@@ -300,19 +319,142 @@ pub fn weigh<P: ParticleWrite, C: DistanceCell>(
 ) {
     assert!(model.table.len() >= C::TABLE_LEN, "table too short");
     for i in 0..parts.len() {
-        let ll = log_likelihood(parts.pose(i), map, beams, model);
+        let ll = table_log_likelihood(parts.pose(i), map, beams, model);
         let w = parts.weight(i) * exp(ll);
         parts.set_weight(i, w);
     }
 }
 
-/// The likelihood of one update: the Gaussian model's constants or the robust model's table.
+/// Fill `out` with cells `first..first + out.len()` of the cost map of `table` on `map`: cell k
+/// is `table[map.cells()[k].table_index(lo)]`, the cost of a beam that reads distance cell k
+/// (the last storage cell, the r_max sentinel, gives the cost outside the map). Any split of
+/// the cells gives the same cost map.
+///
+/// Panics if the table is shorter than `C::TABLE_LEN` or the range passes the map's storage.
+pub fn cost_map_fill<C: DistanceCell>(
+    table: &TableModel<'_>,
+    map: &DistanceMap<'_, C>,
+    first: usize,
+    out: &mut [u8],
+) {
+    let t = &table.table[..C::TABLE_LEN];
+    let cells = &map.cells()[first..first + out.len()];
+    for (o, &d) in out.iter_mut().zip(cells) {
+        *o = t[d.table_index(table.lo)];
+    }
+}
+
+/// The robust model of one update folded into the map: one cost per distance-map storage cell
+/// ([`cost_map_fill`]), the geometry of the map and the nats per cost unit.
+#[derive(Clone, Copy, Debug)]
+pub struct CostMap<'a> {
+    geometry: GridGeometry,
+    inv_resolution: f32,
+    cells: &'a [u8],
+    nats_per_unit: f32,
+}
+
+impl<'a> CostMap<'a> {
+    /// Storage cells of a cost map: width * height + 1 (the cost outside the map), as
+    /// [`DistanceMap::storage_len`].
+    pub fn storage_len(geometry: &GridGeometry) -> usize {
+        geometry.cells() + 1
+    }
+
+    /// A cost map over `cells` (row-major costs, then the cost outside the map) with
+    /// `nats_per_unit` ([`TableSpec::nats_per_unit`]); the length is checked.
+    pub fn new(
+        geometry: GridGeometry,
+        cells: &'a [u8],
+        nats_per_unit: f32,
+    ) -> Result<Self, MapError> {
+        let n = Self::storage_len(&geometry);
+        if cells.len() != n {
+            return Err(MapError::WrongLength(n, cells.len()));
+        }
+        Ok(CostMap {
+            geometry,
+            inv_resolution: geometry.inv_resolution(),
+            cells,
+            nats_per_unit,
+        })
+    }
+
+    /// The cost map of `map` over `cells` (filled by [`cost_map_fill`] from a table of `spec`).
+    pub fn of<C: DistanceCell>(
+        map: &DistanceMap<'_, C>,
+        cells: &'a [u8],
+        spec: &TableSpec,
+    ) -> Result<Self, MapError> {
+        Self::new(*map.geometry(), cells, spec.nats_per_unit)
+    }
+
+    /// The geometry (the distance map's).
+    pub fn geometry(&self) -> &GridGeometry {
+        &self.geometry
+    }
+    /// The costs (grid, then the cost outside).
+    pub fn cells(&self) -> &'a [u8] {
+        self.cells
+    }
+    /// The cost of a beam that ends outside the map (the r_max entry).
+    pub fn outside(&self) -> u8 {
+        self.cells[self.cells.len() - 1]
+    }
+    /// Nats per cost unit.
+    pub fn nats_per_unit(&self) -> f32 {
+        self.nats_per_unit
+    }
+
+    /// Shifted grid coordinates of a world point, as [`DistanceMap::to_grid`].
+    #[inline(always)]
+    pub fn to_grid(&self, x: f32, y: f32) -> (f32, f32) {
+        grid_coords(&self.geometry, self.inv_resolution, x, y)
+    }
+
+    /// The cost at shifted grid coordinates (gx, gy); the cost outside the map outside the grid
+    /// (including NaN), as [`DistanceMap::lookup_grid`].
+    #[inline(always)]
+    pub fn lookup_grid(&self, gx: f32, gy: f32) -> u8 {
+        let idx = grid_index(&self.geometry, self.cells.len() - 1, gx, gy);
+        debug_assert!(idx < self.cells.len());
+        // SAFETY: `grid_index` returns either iy * width + ix with ix < width and iy < height,
+        // below width * height, or cells.len() - 1; `new` checked cells.len() == w h + 1.
+        unsafe { *self.cells.get_unchecked(idx) }
+    }
+}
+
+/// The exponent of one pose's likelihood under the robust model (<= 0): the cost map's cells
+/// under the beams' end points, summed, times the nats per unit.
+#[inline(always)]
+pub fn log_likelihood(pose: Pose, costs: &CostMap<'_>, beams: &[GridBeam]) -> f32 {
+    let (s, c) = sincos(pose.yaw);
+    let (px, py) = costs.to_grid(pose.x, pose.y);
+    let mut acc = 0u32;
+    for b in beams {
+        let gx = px + (c * b.x - s * b.y);
+        let gy = py + (s * b.x + c * b.y);
+        acc += costs.lookup_grid(gx, gy) as u32;
+    }
+    -(acc as f32 * costs.nats_per_unit)
+}
+
+/// The robust observation kernel: `w <- w * exp(log_likelihood)` for every particle.
+pub fn weigh<P: ParticleWrite>(parts: &mut P, costs: &CostMap<'_>, beams: &[GridBeam]) {
+    for i in 0..parts.len() {
+        let ll = log_likelihood(parts.pose(i), costs, beams);
+        let w = parts.weight(i) * exp(ll);
+        parts.set_weight(i, w);
+    }
+}
+
+/// The likelihood of one update: the Gaussian model's constants or the robust model's cost map.
 #[derive(Clone, Copy, Debug)]
 pub enum Likelihood<'a> {
     /// Eq. 1 ([`crate::observation`]).
     Gaussian(ObservationModel),
-    /// The robust mixture (this module).
-    Robust(TableModel<'a>),
+    /// The robust mixture (this module), folded into the map.
+    Robust(CostMap<'a>),
 }
 
 impl From<ObservationModel> for Likelihood<'_> {
@@ -323,25 +465,29 @@ impl From<ObservationModel> for Likelihood<'_> {
 
 /// The likelihood of one update with `obs` at `sigma` (metres) on `map`, for a caller that runs
 /// every core itself (the host): the robust model's table is built into `table` (at least
-/// `C::TABLE_LEN` entries) unless `built`, the sigma it holds (by bits; NaN for none), is
-/// `sigma` already.
+/// `C::TABLE_LEN` entries) and its cost map into `costs` (at least
+/// [`CostMap::storage_len`] cells) unless `built`, the sigma they hold (by bits; NaN for none),
+/// is `sigma` already. The caller keeps `map` for as long as `built` is set.
 pub fn likelihood<'t, C: DistanceCell>(
     obs: &ObsModel,
     sigma: f32,
     map: &DistanceMap<'_, C>,
-    table: &'t mut [u8],
+    table: &mut [u8],
+    costs: &'t mut [u8],
     built: &mut f32,
 ) -> Likelihood<'t> {
     match obs {
         ObsModel::Gaussian => Likelihood::Gaussian(ObservationModel::new(sigma, map)),
         ObsModel::Robust(p) => {
             let spec = TableSpec::new(sigma, p.rand_density(), map);
-            let table = &mut table[..C::TABLE_LEN];
+            let costs = &mut costs[..CostMap::storage_len(map.geometry())];
             if built.to_bits() != sigma.to_bits() {
+                let table = &mut table[..C::TABLE_LEN];
                 fill::<C>(&spec, 0, table);
+                cost_map_fill(&TableModel::new(table, &spec), map, 0, costs);
                 *built = sigma;
             }
-            Likelihood::Robust(TableModel::new(table, &spec))
+            Likelihood::Robust(CostMap::of(map, costs, &spec).expect("cost map length"))
         }
     }
 }
@@ -356,7 +502,7 @@ pub fn weigh_with<P: ParticleWrite, C: DistanceCell>(
 ) {
     match lik {
         Likelihood::Gaussian(m) => observation::weigh(parts, map, beams, m),
-        Likelihood::Robust(t) => weigh(parts, map, beams, t),
+        Likelihood::Robust(t) => weigh(parts, t, beams),
     }
 }
 
@@ -453,8 +599,8 @@ mod tests {
         let good = [hit; 15];
         let mut bad = good.to_vec();
         bad.push(wrong);
-        let r_good = log_likelihood(pose, &map, &good, &model);
-        let r_bad = log_likelihood(pose, &map, &bad, &model);
+        let r_good = table_log_likelihood(pose, &map, &good, &model);
+        let r_bad = table_log_likelihood(pose, &map, &bad, &model);
         let g_good = observation::log_likelihood(pose, &map, &good, &gauss);
         let g_bad = observation::log_likelihood(pose, &map, &bad, &gauss);
         let floor = (1.0 + 1.0 / spec.ratio).ln();
@@ -465,7 +611,123 @@ mod tests {
         // The kernel multiplies weights by exp(ll).
         let (mut x, mut y, mut t, mut wt) = (vec![pose.x], vec![pose.y], vec![0.0], vec![2.0]);
         let mut p = SoaMut::new(&mut x, &mut y, &mut t, &mut wt);
-        weigh_with(&mut p, &map, &bad, &Likelihood::Robust(model));
+        let mut costs = vec![0u8; CostMap::storage_len(map.geometry())];
+        cost_map_fill(&model, &map, 0, &mut costs);
+        let cm = CostMap::of(&map, &costs, &spec).unwrap();
+        assert_eq!(cm.outside(), table[255], "outside costs the r_max entry");
+        assert_eq!(log_likelihood(pose, &cm, &bad).to_bits(), r_bad.to_bits());
+        weigh_with(&mut p, &map, &bad, &Likelihood::Robust(cm));
         assert_eq!(p.weight(0), 2.0 * exp(r_bad));
+    }
+
+    fn lcg(state: &mut u64) -> f32 {
+        *state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        ((*state >> 40) as f32) / (1u64 << 24) as f32
+    }
+
+    /// The cost-map weigh against the table weigh: the same bits for random poses (some off
+    /// the map) and beams (some leaving it), with a whole fill and with split fills.
+    fn cost_map_matches_table<C: DistanceCell>(map: &DistanceMap<'_, C>, seed: u64) {
+        let mut s = seed;
+        for sigma in [0.25f32, 0.35, 0.8] {
+            let spec = TableSpec::new(sigma, RobustParams::default().rand_density(), map);
+            let mut table = vec![0u8; C::TABLE_LEN];
+            fill::<C>(&spec, 0, &mut table);
+            let model = TableModel::new(&table, &spec);
+            let n = CostMap::storage_len(map.geometry());
+            let mut whole = vec![0u8; n];
+            cost_map_fill(&model, map, 0, &mut whole);
+            let mut split = vec![0xAAu8; n];
+            let cuts = [0, 1, n / 3, n / 3 + 7, n - 1, n];
+            for w in cuts.windows(2) {
+                cost_map_fill(&model, map, w[0], &mut split[w[0]..w[1]]);
+            }
+            assert_eq!(split, whole, "split fills equal the whole fill");
+            let cm = CostMap::of(map, &whole, &spec).unwrap();
+            let inv = map.inv_resolution();
+            let (w_m, h_m) = (
+                map.geometry().width as f32 * map.geometry().resolution,
+                map.geometry().height as f32 * map.geometry().resolution,
+            );
+            let beams: std::vec::Vec<GridBeam> = (0..40)
+                .map(|k| {
+                    // Most beams within r_max + 0.3 m; every eighth far off the map.
+                    let r = if k % 8 == 7 {
+                        50.0
+                    } else {
+                        0.1 + 1.7 * lcg(&mut s)
+                    };
+                    let a = 6.283 * lcg(&mut s);
+                    GridBeam {
+                        x: r * a.cos() * inv,
+                        y: r * a.sin() * inv,
+                    }
+                })
+                .collect();
+            let n_p = 300;
+            let (mut x, mut y, mut t, mut wt) = (vec![], vec![], vec![], vec![]);
+            for _ in 0..n_p {
+                x.push(map.geometry().origin_x - 0.5 + (w_m + 1.0) * lcg(&mut s));
+                y.push(map.geometry().origin_y - 0.5 + (h_m + 1.0) * lcg(&mut s));
+                t.push(6.283 * lcg(&mut s) - 3.14);
+                wt.push(0.5 + lcg(&mut s));
+            }
+            let (mut x2, mut y2, mut t2, mut w2) = (x.clone(), y.clone(), t.clone(), wt.clone());
+            let mut a = SoaMut::new(&mut x, &mut y, &mut t, &mut wt);
+            let mut b = SoaMut::new(&mut x2, &mut y2, &mut t2, &mut w2);
+            for i in 0..n_p {
+                let p = a.pose(i);
+                let lt = table_log_likelihood(p, map, &beams, &model);
+                let lc = log_likelihood(p, &cm, &beams);
+                assert_eq!(lt.to_bits(), lc.to_bits(), "pose {i} sigma {sigma}");
+            }
+            weigh_table(&mut a, map, &beams, &model);
+            weigh(&mut b, &cm, &beams);
+            for i in 0..n_p {
+                assert_eq!(a.weight(i).to_bits(), b.weight(i).to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn the_cost_map_weighs_the_bits_of_the_table_on_both_maps() {
+        let (w, h) = (37usize, 23usize);
+        let mut cells = vec![FREE; w * h];
+        let mut s = 5u64;
+        for c in cells.iter_mut() {
+            if lcg(&mut s) < 0.03 {
+                *c = OCCUPIED;
+            }
+        }
+        let g = GridGeometry::new(w as u32, h as u32, 0.05, -0.3, 0.2).unwrap();
+        let grid = OccupancyGrid::new(g, &cells).unwrap();
+        let mut scratch = vec![0u32; scratch_len(&g)];
+        let mut q = vec![0u8; DistanceMap::<u8>::storage_len(&g)];
+        let qmap = distance_transform(&grid, 1.5, &mut q, &mut scratch).unwrap();
+        cost_map_matches_table(&qmap, 1);
+        let mut f = vec![0f32; DistanceMap::<f32>::storage_len(&g)];
+        let fmap = distance_transform(&grid, 1.5, &mut f, &mut scratch).unwrap();
+        cost_map_matches_table(&fmap, 2);
+        // The host's `likelihood` builds the same cost map, and keeps it while sigma stays.
+        let (mut table, mut costs, mut built) =
+            (vec![0u8; MAX_TABLE_LEN], vec![0u8; g.cells() + 1], f32::NAN);
+        let Likelihood::Robust(cm) = likelihood(
+            &ObsModel::ROBUST,
+            0.35,
+            &fmap,
+            &mut table,
+            &mut costs,
+            &mut built,
+        ) else {
+            panic!("robust");
+        };
+        let spec = TableSpec::new(0.35, RobustParams::default().rand_density(), &fmap);
+        let mut t2 = vec![0u8; MAX_TABLE_LEN];
+        fill::<f32>(&spec, 0, &mut t2);
+        assert_eq!(cm.outside(), t2[F32_STEPS]);
+        assert_eq!(built, 0.35);
+        assert!(CostMap::new(g, &t2[..10], 1.0).is_err());
     }
 }

@@ -24,7 +24,7 @@ use kernels::particles::{DoubleBuffer, Particle, ParticleWrite, Pose, Real, SoaB
 use kernels::partition::block_count;
 use kernels::pose::PoseSums;
 use kernels::rng::{Rng, STREAM_INIT};
-use kernels::robust::{likelihood, MAX_TABLE_LEN};
+use kernels::robust::{likelihood, CostMap, MAX_TABLE_LEN};
 use kernels::tof::{tof_beams, TofConfig, ZoneSelection};
 use kernels::variant::Variant;
 
@@ -287,6 +287,7 @@ fn run_typed<E: Real, C: DistanceCell>(
     let mut beams = vec![Beam::default(); 128];
     let mut grid_beams = vec![GridBeam::default(); 128];
     let (mut table, mut table_sigma) = (vec![0u8; MAX_TABLE_LEN], f32::NAN);
+    let mut costs = vec![0u8; CostMap::storage_len(map.geometry())];
     let mut averages = kernels::recovery::Averages::default();
     let mut trace = Trace {
         t: vec![],
@@ -312,7 +313,7 @@ fn run_typed<E: Real, C: DistanceCell>(
             let key = trace.updates as u32;
             let sigma = cfg.params.anneal.sigma(cfg.params.sigma_obs, key);
             let obs = &cfg.params.obs_model;
-            let model = likelihood(obs, sigma, map, &mut table, &mut table_sigma);
+            let model = likelihood(obs, sigma, map, &mut table, &mut costs, &mut table_sigma);
             let input = StepInput {
                 map,
                 model,

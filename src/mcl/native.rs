@@ -15,7 +15,7 @@ use kernels::partition::block_count;
 use kernels::pose::PoseSums;
 use kernels::recovery::Averages;
 use kernels::rng::Rng;
-use kernels::robust::{likelihood, MAX_TABLE_LEN};
+use kernels::robust::{likelihood, CostMap, MAX_TABLE_LEN};
 use kernels::variant::{Fp16Qm, Fp32, Fp32Qm, Variant, VariantTypes};
 use mailbox::ParticleLayout;
 
@@ -94,13 +94,21 @@ fn steps<V: VariantTypes, B: DoubleBuffer>(
     let mut pose = vec![PoseSums::default(); nb];
     let mut steps = Vec::with_capacity(inputs.steps.len());
     let (mut table, mut table_sigma) = (vec![0u8; MAX_TABLE_LEN], f32::NAN);
+    let mut costs = vec![0u8; CostMap::storage_len(map.geometry())];
     let mut averages = Averages::default();
     for (s, step) in inputs.steps.iter().enumerate() {
         let mut grid = vec![GridBeam::default(); step.beams.len()];
         to_grid_beams(&step.beams, &map, &mut grid);
         let key = config.first_step.wrapping_add(s as u32);
         let sigma = config.anneal.sigma(config.sigma_obs, key);
-        let model = likelihood(&config.obs_model, sigma, &map, &mut table, &mut table_sigma);
+        let model = likelihood(
+            &config.obs_model,
+            sigma,
+            &map,
+            &mut table,
+            &mut costs,
+            &mut table_sigma,
+        );
         let input = StepInput {
             map: &map,
             model,
