@@ -221,17 +221,8 @@ typedef struct MclRobustTableSpec {
   float nats_per_unit;
 } MclRobustTableSpec;
 
-// A beam end point in the drone frame in grid cells (metres / resolution), what the
-// observation consumes ([`mcl_to_grid_beams`]).
-typedef struct MclGridBeam {
-  // Forward, cells.
-  float x;
-  // Leftward, cells.
-  float y;
-} MclGridBeam;
-
-// A built table and its scales: the robust model of one update
-// (`kernels::robust::TableModel`). `table` points to `table_len` entries, at least
+// A built table and its scales (`kernels::robust::TableModel`): what the cost map of one
+// update is filled from. `table` points to `table_len` entries, at least
 // [`MCL_ROBUST_TABLE_LEN_F32`] for an f32 map and [`MCL_ROBUST_TABLE_LEN_U8`] for a u8 map, all
 // filled from one spec; `lo` and `nats_per_unit` are that spec's.
 typedef struct MclRobustTableModel {
@@ -244,6 +235,29 @@ typedef struct MclRobustTableModel {
   // Nats per table unit ([`MclRobustTableSpec::nats_per_unit`]).
   float nats_per_unit;
 } MclRobustTableModel;
+
+// A beam end point in the drone frame in grid cells (metres / resolution), what the
+// observation consumes ([`mcl_to_grid_beams`]).
+typedef struct MclGridBeam {
+  // Forward, cells.
+  float x;
+  // Leftward, cells.
+  float y;
+} MclGridBeam;
+
+// A built cost map: the robust model of one update (`kernels::robust::CostMap`, on the
+// geometry of the map it was filled from). `cells` points to `cells_len` costs, the map's
+// width * height + 1 (the last: the cost outside the map), all filled from one table by
+// [`mcl_robust_cost_map_fill_fp32`] or [`mcl_robust_cost_map_fill_u8`]; `nats_per_unit` is
+// the table's spec's.
+typedef struct MclRobustCostMap {
+  // The costs, row-major, then the cost outside the map.
+  const uint8_t *cells;
+  // Number of costs `cells` holds (width * height + 1 of the map).
+  uint32_t cells_len;
+  // Nats per cost unit ([`MclRobustTableSpec::nats_per_unit`]).
+  float nats_per_unit;
+} MclRobustCostMap;
 
 // A planar pose: metres, radians.
 typedef struct MclPose {
@@ -451,25 +465,56 @@ int32_t mcl_robust_table_fill_u8(const struct MclRobustTableSpec *spec,
                                  uint8_t *table,
                                  uint32_t table_len);
 
-// Observation with the robust model, fp32: multiply the weights of particles [begin, end) by
-// their likelihood under the table `model` (filled entirely, [`MCL_ROBUST_TABLE_LEN_F32`]
-// entries) given the `n_beams` beams (grid units) on `map`. [`MCL_ERR_LENGTH`] for a table
-// shorter than that, [`MCL_ERR_PARAM`] if the model's `lo` is not the one of this map (a
-// table for another map or map kind).
+// Fill the cells [begin, end) of the cost map of the f32 map `map` (variant fp32) from the
+// table `model` (filled entirely from a spec of this map, [`mcl_robust_table_fill_fp32`]) into
+// `costs[begin..end]`: cell k is the table's entry for the map's cell k, the last one (the
+// map's r_max sentinel) the cost of a beam that leaves the map. `costs` has `costs_len` bytes,
+// the map's `n_cells` (width * height + 1), and only this call's are written, so cores may fill
+// their ranges at the same time (`mcl_core_share(n_cells, k, cores)`): any split gives the same
+// cost map. [`MCL_ERR_LENGTH`] for a range beyond the cost map, a `costs_len` other than the
+// map's or a short table, [`MCL_ERR_PARAM`] for a table of another map kind.
 //
 // # Safety
-// As [`mcl_observation_fp32`]; the model's table holds `table_len` entries nobody writes
-// during the call.
+// `model` and `map` are valid (their table and cells too), `costs` holds `costs_len` bytes;
+// no other call accesses those cells during the call.
+int32_t mcl_robust_cost_map_fill_fp32(const struct MclRobustTableModel *model,
+                                      const struct MclMapF32 *map,
+                                      uint32_t begin,
+                                      uint32_t end,
+                                      uint8_t *costs,
+                                      uint32_t costs_len);
+
+// Fill the cells [begin, end) of the cost map of the u8 map `map` (variants fp32qm, fp16qm;
+// the table from [`mcl_robust_table_fill_u8`]); as [`mcl_robust_cost_map_fill_fp32`].
+//
+// # Safety
+// As [`mcl_robust_cost_map_fill_fp32`].
+int32_t mcl_robust_cost_map_fill_u8(const struct MclRobustTableModel *model,
+                                    const struct MclMapU8 *map,
+                                    uint32_t begin,
+                                    uint32_t end,
+                                    uint8_t *costs,
+                                    uint32_t costs_len);
+
+// Observation with the robust model, fp32: multiply the weights of particles [begin, end) by
+// their likelihood under the cost map `costs` (filled entirely from this map,
+// [`mcl_robust_cost_map_fill_fp32`]) given the `n_beams` beams (grid units) on `map` (the
+// cost map's geometry). [`MCL_ERR_LENGTH`] for a cost map whose `cells_len` is not the map's
+// `n_cells`.
+//
+// # Safety
+// As [`mcl_observation_fp32`]; the cost map holds `cells_len` bytes nobody writes during the
+// call.
 int32_t mcl_observation_robust_fp32(const struct MclParticlesF32 *set,
                                     uint32_t begin,
                                     uint32_t end,
                                     const struct MclMapF32 *map,
                                     const struct MclGridBeam *beams,
                                     uint32_t n_beams,
-                                    const struct MclRobustTableModel *model);
+                                    const struct MclRobustCostMap *costs);
 
-// Observation with the robust model, fp32qm (u8 map, a table of [`MCL_ROBUST_TABLE_LEN_U8`]
-// entries); as [`mcl_observation_robust_fp32`].
+// Observation with the robust model, fp32qm (u8 map and its cost map); as
+// [`mcl_observation_robust_fp32`].
 //
 // # Safety
 // As [`mcl_observation_robust_fp32`].
@@ -479,10 +524,10 @@ int32_t mcl_observation_robust_fp32qm(const struct MclParticlesF32 *set,
                                       const struct MclMapU8 *map,
                                       const struct MclGridBeam *beams,
                                       uint32_t n_beams,
-                                      const struct MclRobustTableModel *model);
+                                      const struct MclRobustCostMap *costs);
 
-// Observation with the robust model, fp16qm (f16 particles, u8 map, a table of
-// [`MCL_ROBUST_TABLE_LEN_U8`] entries); as [`mcl_observation_robust_fp32`].
+// Observation with the robust model, fp16qm (f16 particles, u8 map and its cost map); as
+// [`mcl_observation_robust_fp32`].
 //
 // # Safety
 // As [`mcl_observation_robust_fp32`].
@@ -492,7 +537,7 @@ int32_t mcl_observation_robust_fp16qm(const struct MclParticlesF16 *set,
                                       const struct MclMapU8 *map,
                                       const struct MclGridBeam *beams,
                                       uint32_t n_beams,
-                                      const struct MclRobustTableModel *model);
+                                      const struct MclRobustCostMap *costs);
 
 // Initial set, fp32: particles [begin, end) drawn from a Gaussian around `mean`, weight 1.
 //

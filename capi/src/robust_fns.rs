@@ -1,6 +1,7 @@
 //! The C functions of the robust observation model (`kernels::robust`): its parameters, the
-//! table of one sigma (spec, then fill, which cores may split by entry range) and the
-//! observation per variant.
+//! table of one sigma (spec, then fill, which cores may split by entry range), its cost map
+//! (the table's entry per distance-map cell, which cores may split by cell range) and the
+//! observation per variant, which reads the cost map.
 
 use super::*;
 
@@ -98,15 +99,60 @@ pub unsafe extern "C" fn mcl_robust_table_fill_u8(
     status(robust_table_fill::<u8>(spec, begin, end, table, table_len))
 }
 
-/// Observation with the robust model, fp32: multiply the weights of particles [begin, end) by
-/// their likelihood under the table `model` (filled entirely, [`MCL_ROBUST_TABLE_LEN_F32`]
-/// entries) given the `n_beams` beams (grid units) on `map`. [`MCL_ERR_LENGTH`] for a table
-/// shorter than that, [`MCL_ERR_PARAM`] if the model's `lo` is not the one of this map (a
-/// table for another map or map kind).
+/// Fill the cells [begin, end) of the cost map of the f32 map `map` (variant fp32) from the
+/// table `model` (filled entirely from a spec of this map, [`mcl_robust_table_fill_fp32`]) into
+/// `costs[begin..end]`: cell k is the table's entry for the map's cell k, the last one (the
+/// map's r_max sentinel) the cost of a beam that leaves the map. `costs` has `costs_len` bytes,
+/// the map's `n_cells` (width * height + 1), and only this call's are written, so cores may fill
+/// their ranges at the same time (`mcl_core_share(n_cells, k, cores)`): any split gives the same
+/// cost map. [`MCL_ERR_LENGTH`] for a range beyond the cost map, a `costs_len` other than the
+/// map's or a short table, [`MCL_ERR_PARAM`] for a table of another map kind.
 ///
 /// # Safety
-/// As [`mcl_observation_fp32`]; the model's table holds `table_len` entries nobody writes
-/// during the call.
+/// `model` and `map` are valid (their table and cells too), `costs` holds `costs_len` bytes;
+/// no other call accesses those cells during the call.
+#[no_mangle]
+pub unsafe extern "C" fn mcl_robust_cost_map_fill_fp32(
+    model: *const MclRobustTableModel,
+    map: *const MclMapF32,
+    begin: u32,
+    end: u32,
+    costs: *mut u8,
+    costs_len: u32,
+) -> i32 {
+    status(robust_cost_map_fill(
+        model, map, begin, end, costs, costs_len,
+    ))
+}
+
+/// Fill the cells [begin, end) of the cost map of the u8 map `map` (variants fp32qm, fp16qm;
+/// the table from [`mcl_robust_table_fill_u8`]); as [`mcl_robust_cost_map_fill_fp32`].
+///
+/// # Safety
+/// As [`mcl_robust_cost_map_fill_fp32`].
+#[no_mangle]
+pub unsafe extern "C" fn mcl_robust_cost_map_fill_u8(
+    model: *const MclRobustTableModel,
+    map: *const MclMapU8,
+    begin: u32,
+    end: u32,
+    costs: *mut u8,
+    costs_len: u32,
+) -> i32 {
+    status(robust_cost_map_fill(
+        model, map, begin, end, costs, costs_len,
+    ))
+}
+
+/// Observation with the robust model, fp32: multiply the weights of particles [begin, end) by
+/// their likelihood under the cost map `costs` (filled entirely from this map,
+/// [`mcl_robust_cost_map_fill_fp32`]) given the `n_beams` beams (grid units) on `map` (the
+/// cost map's geometry). [`MCL_ERR_LENGTH`] for a cost map whose `cells_len` is not the map's
+/// `n_cells`.
+///
+/// # Safety
+/// As [`mcl_observation_fp32`]; the cost map holds `cells_len` bytes nobody writes during the
+/// call.
 #[no_mangle]
 pub unsafe extern "C" fn mcl_observation_robust_fp32(
     set: *const MclParticlesF32,
@@ -115,15 +161,15 @@ pub unsafe extern "C" fn mcl_observation_robust_fp32(
     map: *const MclMapF32,
     beams: *const MclGridBeam,
     n_beams: u32,
-    model: *const MclRobustTableModel,
+    costs: *const MclRobustCostMap,
 ) -> i32 {
     status(observation_robust(
-        set, begin, end, map, beams, n_beams, model,
+        set, begin, end, map, beams, n_beams, costs,
     ))
 }
 
-/// Observation with the robust model, fp32qm (u8 map, a table of [`MCL_ROBUST_TABLE_LEN_U8`]
-/// entries); as [`mcl_observation_robust_fp32`].
+/// Observation with the robust model, fp32qm (u8 map and its cost map); as
+/// [`mcl_observation_robust_fp32`].
 ///
 /// # Safety
 /// As [`mcl_observation_robust_fp32`].
@@ -135,15 +181,15 @@ pub unsafe extern "C" fn mcl_observation_robust_fp32qm(
     map: *const MclMapU8,
     beams: *const MclGridBeam,
     n_beams: u32,
-    model: *const MclRobustTableModel,
+    costs: *const MclRobustCostMap,
 ) -> i32 {
     status(observation_robust(
-        set, begin, end, map, beams, n_beams, model,
+        set, begin, end, map, beams, n_beams, costs,
     ))
 }
 
-/// Observation with the robust model, fp16qm (f16 particles, u8 map, a table of
-/// [`MCL_ROBUST_TABLE_LEN_U8`] entries); as [`mcl_observation_robust_fp32`].
+/// Observation with the robust model, fp16qm (f16 particles, u8 map and its cost map); as
+/// [`mcl_observation_robust_fp32`].
 ///
 /// # Safety
 /// As [`mcl_observation_robust_fp32`].
@@ -155,9 +201,9 @@ pub unsafe extern "C" fn mcl_observation_robust_fp16qm(
     map: *const MclMapU8,
     beams: *const MclGridBeam,
     n_beams: u32,
-    model: *const MclRobustTableModel,
+    costs: *const MclRobustCostMap,
 ) -> i32 {
     status(observation_robust(
-        set, begin, end, map, beams, n_beams, model,
+        set, begin, end, map, beams, n_beams, costs,
     ))
 }

@@ -230,16 +230,38 @@ pub(crate) unsafe fn observation_robust<S: CSet, M: CMap>(
     map: *const M,
     beams: *const MclGridBeam,
     n_beams: u32,
-    model: *const MclRobustTableModel,
+    costs: *const MclRobustCostMap,
 ) -> Result<(), i32> {
     let s = set_ref(set)?;
     let r = check_range(begin, end, s.n())?;
     let map = map_view(map)?;
-    let model = table_model::<M::C>(model, map.r_max())?;
+    let costs = cost_map_view(costs, &map)?;
     let beams = beams_ref(beams, n_beams)?;
-    with_window!(s, r, |w| kernels::robust::weigh(
-        &mut w, &map, beams, &model
-    ));
+    with_window!(s, r, |w| kernels::robust::weigh(&mut w, &costs, beams));
+    Ok(())
+}
+
+pub(crate) unsafe fn robust_cost_map_fill<M: CMap>(
+    model: *const MclRobustTableModel,
+    map: *const M,
+    begin: u32,
+    end: u32,
+    out: *mut u8,
+    out_len: u32,
+) -> Result<(), i32> {
+    let map = map_view(map)?;
+    let model = table_model::<M::C>(model, map.r_max())?;
+    if out.is_null() {
+        return Err(MCL_ERR_NULL);
+    }
+    let n = CostMap::storage_len(map.geometry());
+    if out_len as usize != n {
+        return Err(MCL_ERR_LENGTH);
+    }
+    let r = check_range(begin, end, n)?;
+    // Only this call's cells: other cores fill theirs at the same time.
+    let cells = from_raw_parts_mut(out.add(r.start), r.len());
+    kernels::robust::cost_map_fill(&model, &map, r.start, cells);
     Ok(())
 }
 

@@ -328,8 +328,8 @@ impl From<&MclRobustTableSpec> for TableSpec {
     }
 }
 
-/// A built table and its scales: the robust model of one update
-/// (`kernels::robust::TableModel`). `table` points to `table_len` entries, at least
+/// A built table and its scales (`kernels::robust::TableModel`): what the cost map of one
+/// update is filled from. `table` points to `table_len` entries, at least
 /// [`MCL_ROBUST_TABLE_LEN_F32`] for an f32 map and [`MCL_ROBUST_TABLE_LEN_U8`] for a u8 map, all
 /// filled from one spec; `lo` and `nats_per_unit` are that spec's.
 #[repr(C)]
@@ -342,6 +342,22 @@ pub struct MclRobustTableModel {
     /// Index base ([`MclRobustTableSpec::lo`]).
     pub lo: u32,
     /// Nats per table unit ([`MclRobustTableSpec::nats_per_unit`]).
+    pub nats_per_unit: f32,
+}
+
+/// A built cost map: the robust model of one update (`kernels::robust::CostMap`, on the
+/// geometry of the map it was filled from). `cells` points to `cells_len` costs, the map's
+/// width * height + 1 (the last: the cost outside the map), all filled from one table by
+/// [`mcl_robust_cost_map_fill_fp32`] or [`mcl_robust_cost_map_fill_u8`]; `nats_per_unit` is
+/// the table's spec's.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct MclRobustCostMap {
+    /// The costs, row-major, then the cost outside the map.
+    pub cells: *const u8,
+    /// Number of costs `cells` holds (width * height + 1 of the map).
+    pub cells_len: u32,
+    /// Nats per cost unit ([`MclRobustTableSpec::nats_per_unit`]).
     pub nats_per_unit: f32,
 }
 

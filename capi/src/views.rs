@@ -300,6 +300,23 @@ pub(crate) unsafe fn table_model<'a, C: TableCell>(
     })
 }
 
+/// The kernels' cost map of the C cost map `p` on the geometry of `map`, checked: not null,
+/// `cells_len` the map's storage length (width * height + 1).
+///
+/// # Safety
+/// `p` is null or valid, its cells hold `cells_len` bytes nobody writes during the call.
+pub(crate) unsafe fn cost_map_view<'a, C: DistanceCell>(
+    p: *const MclRobustCostMap,
+    map: &DistanceMap<'_, C>,
+) -> Result<CostMap<'a>, i32> {
+    let m = p.as_ref().ok_or(MCL_ERR_NULL)?;
+    if m.cells.is_null() {
+        return Err(MCL_ERR_NULL);
+    }
+    let cells = from_raw_parts(m.cells, m.cells_len as usize);
+    CostMap::new(*map.geometry(), cells, m.nats_per_unit).map_err(|_| MCL_ERR_LENGTH)
+}
+
 /// The kernels' recovery factors of `r`, checked: 0 < alpha_slow < alpha_fast <= 1, or both 0.
 pub(crate) fn recovery_of(r: &MclRecovery) -> Result<Recovery, i32> {
     let (s, f) = (r.alpha_slow, r.alpha_fast);

@@ -17,7 +17,9 @@ use kernels::partition::block_count;
 use kernels::pose::PoseSums;
 use kernels::recovery::{Averages, Recovery};
 use kernels::rng::Rng;
-use kernels::robust::{fill, Likelihood, RobustParams, TableModel, TableSpec};
+use kernels::robust::{
+    cost_map_fill, fill, CostMap, Likelihood, RobustParams, TableModel, TableSpec,
+};
 use mclsim_kernels_capi::*;
 
 mod common;
@@ -55,8 +57,10 @@ struct Abi<S, M> {
         *const M,
         *const MclGridBeam,
         u32,
-        *const MclRobustTableModel,
+        *const MclRobustCostMap,
     ) -> i32,
+    cost_map_fill:
+        unsafe extern "C" fn(*const MclRobustTableModel, *const M, u32, u32, *mut u8, u32) -> i32,
     table_spec: unsafe extern "C" fn(f32, f32, *const M, *mut MclRobustTableSpec) -> i32,
     table_fill: unsafe extern "C" fn(*const MclRobustTableSpec, u32, u32, *mut u8, u32) -> i32,
     table_len: u32,
@@ -122,6 +126,32 @@ fn check<E: Real, C: DistanceCell, M>(
         lo: cspec.lo,
         nats_per_unit: cspec.nats_per_unit,
     };
+    // Its cost map: the kernels' whole fill, and the C fill split among the cores.
+    let n_cells = CostMap::storage_len(map.geometry());
+    let mut costs = vec![0u8; n_cells];
+    cost_map_fill(&TableModel::new(&table, &spec), map, 0, &mut costs);
+    let mut ccosts = vec![0u8; n_cells];
+    unsafe {
+        for k in 0..CORES {
+            let c = mcl_core_share(n_cells as u32, k, CORES);
+            let st = (abi.cost_map_fill)(
+                &cmodel,
+                cmap,
+                c.start,
+                c.end,
+                ccosts.as_mut_ptr(),
+                n_cells as u32,
+            );
+            assert_eq!(st, 0);
+        }
+    }
+    assert_eq!(ccosts, costs);
+    let ccost_map = MclRobustCostMap {
+        cells: ccosts.as_ptr(),
+        cells_len: n_cells as u32,
+        nats_per_unit: cspec.nats_per_unit,
+    };
+    let cost_map = CostMap::of(map, &costs, &spec).unwrap();
     let (crecovery, updates) = match model {
         Model::Gaussian(_) => (MclRecovery::default(), 3),
         Model::Robust => (ALPHAS, 5),
@@ -171,7 +201,7 @@ fn check<E: Real, C: DistanceCell, M>(
                     scale: m.scale,
                 }
                 .into(),
-                Model::Robust => Likelihood::Robust(TableModel::new(&table, &spec)),
+                Model::Robust => Likelihood::Robust(cost_map),
             },
             beams: &grid_beams,
             increment,
@@ -217,7 +247,7 @@ fn check<E: Real, C: DistanceCell, M>(
                         (abi.observation)(&f, r.start, r.end, cmap, bp, n_beams, m)
                     }
                     Model::Robust => {
-                        (abi.observation_robust)(&f, r.start, r.end, cmap, bp, n_beams, &cmodel)
+                        (abi.observation_robust)(&f, r.start, r.end, cmap, bp, n_beams, &ccost_map)
                     }
                 };
                 assert_eq!(st, 0);
@@ -309,6 +339,7 @@ fn every_variant_layout_and_split_matches_the_driver() {
         by_source: mcl_resampling_draw_by_source_fp32,
         pose_sums: mcl_pose_block_sums_fp32,
         observation_robust: mcl_observation_robust_fp32,
+        cost_map_fill: mcl_robust_cost_map_fill_fp32,
         table_spec: mcl_robust_table_spec_fp32,
         table_fill: mcl_robust_table_fill_fp32,
         table_len: MCL_ROBUST_TABLE_LEN_F32,
@@ -322,6 +353,7 @@ fn every_variant_layout_and_split_matches_the_driver() {
         by_source: mcl_resampling_draw_by_source_fp32qm,
         pose_sums: mcl_pose_block_sums_fp32qm,
         observation_robust: mcl_observation_robust_fp32qm,
+        cost_map_fill: mcl_robust_cost_map_fill_u8,
         table_spec: mcl_robust_table_spec_u8,
         table_fill: mcl_robust_table_fill_u8,
         table_len: MCL_ROBUST_TABLE_LEN_U8,
@@ -335,6 +367,7 @@ fn every_variant_layout_and_split_matches_the_driver() {
         by_source: mcl_resampling_draw_by_source_fp16qm,
         pose_sums: mcl_pose_block_sums_fp16qm,
         observation_robust: mcl_observation_robust_fp16qm,
+        cost_map_fill: mcl_robust_cost_map_fill_u8,
         table_spec: mcl_robust_table_spec_u8,
         table_fill: mcl_robust_table_fill_u8,
         table_len: MCL_ROBUST_TABLE_LEN_U8,

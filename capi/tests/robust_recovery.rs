@@ -14,7 +14,9 @@ use kernels::observation::{to_grid_beams, GridBeam};
 use kernels::particles::{AosMut, Real, Record};
 use kernels::recovery::{inject, Averages, Recovery};
 use kernels::rng::Rng;
-use kernels::robust::{fill, weigh, RobustParams, TableModel, TableSpec};
+use kernels::robust::{
+    cost_map_fill, fill, weigh, weigh_table, CostMap, RobustParams, TableModel, TableSpec,
+};
 use mclsim_kernels_capi::*;
 
 mod common;
@@ -29,8 +31,10 @@ type ObsFn<S, M> = unsafe extern "C" fn(
     *const M,
     *const MclGridBeam,
     u32,
-    *const MclRobustTableModel,
+    *const MclRobustCostMap,
 ) -> i32;
+type CostFillFn<M> =
+    unsafe extern "C" fn(*const MclRobustTableModel, *const M, u32, u32, *mut u8, u32) -> i32;
 type InjectFn<S, M> = unsafe extern "C" fn(*const S, u32, u32, f32, MclRngKey, *const M) -> i32;
 
 fn density() -> f32 {
@@ -140,6 +144,7 @@ fn check_weigh<E: Real, C: DistanceCell, M>(
     obs: ObsFn<<Store<E> as Sets<E>>::C, M>,
     spec_fn: SpecFn<M>,
     fill_fn: FillFn,
+    cost_fn: CostFillFn<M>,
     len: u32,
     cmap: &M,
     map: &DistanceMap<'_, C>,
@@ -154,22 +159,54 @@ fn check_weigh<E: Real, C: DistanceCell, M>(
         lo: spec.lo,
         nats_per_unit: spec.nats_per_unit,
     };
+    // The cost map, filled by 3 cores and unevenly: the kernels' whole fill.
+    let kspec = TableSpec::new(0.35, density(), map);
+    let mut table = vec![0u8; C::TABLE_LEN];
+    fill::<C>(&kspec, 0, &mut table);
+    let n_cells = CostMap::storage_len(map.geometry()) as u32;
+    let mut costs = vec![0u8; n_cells as usize];
+    cost_map_fill(&TableModel::new(&table, &kspec), map, 0, &mut costs);
+    for cuts in [
+        vec![0, n_cells],
+        (0..3)
+            .map(|k| mcl_core_share(n_cells, k, 3).start)
+            .chain([n_cells])
+            .collect::<Vec<_>>(),
+        vec![0, 1, 2, n_cells / 2, n_cells - 1, n_cells],
+    ] {
+        let mut c = vec![0xAAu8; n_cells as usize];
+        for w in cuts.windows(2) {
+            let st = unsafe { cost_fn(&model, cmap, w[0], w[1], c.as_mut_ptr(), n_cells) };
+            assert_eq!(st, MCL_OK);
+        }
+        assert_eq!(c, costs, "cuts {cuts:?}");
+    }
+    let cost_map = MclRobustCostMap {
+        cells: costs.as_ptr(),
+        cells_len: n_cells,
+        nats_per_unit: spec.nats_per_unit,
+    };
     let metres = beams();
     let mut gb = vec![GridBeam::default(); metres.len()];
     to_grid_beams(&metres, map, &mut gb);
     let cb: Vec<MclGridBeam> = gb.iter().map(|b| MclGridBeam { x: b.x, y: b.y }).collect();
-    // The kernels on the whole set.
-    let kspec = TableSpec::new(0.35, density(), map);
-    let mut table = vec![0u8; C::TABLE_LEN];
-    fill::<C>(&kspec, 0, &mut table);
+    // The kernels on the whole set: the cost map, and the table (the same bits).
     let mut recs = initial::<E>();
-    weigh(
-        &mut AosMut(&mut recs),
+    let kcosts = CostMap::of(map, &costs, &kspec).unwrap();
+    weigh(&mut AosMut(&mut recs), &kcosts, &gb);
+    let want = records_bits(&recs);
+    let mut by_table = initial::<E>();
+    weigh_table(
+        &mut AosMut(&mut by_table),
         map,
         &gb,
         &TableModel::new(&table, &kspec),
     );
-    let want = records_bits(&recs);
+    assert_eq!(
+        records_bits(&by_table),
+        want,
+        "the cost map weighs as the table"
+    );
     let ws: Vec<u32> = want.iter().map(|r| r[3]).collect();
     assert!(ws.iter().any(|&w| w != ws[0]), "the likelihood varies");
     for layout in [MCL_LAYOUT_AOS, MCL_LAYOUT_SOA] {
@@ -178,7 +215,7 @@ fn check_weigh<E: Real, C: DistanceCell, M>(
         for k in 0..3 {
             let r = mcl_core_particles(N as u32, k, 3);
             let n_beams = cb.len() as u32;
-            let st = unsafe { obs(&set, r.start, r.end, cmap, cb.as_ptr(), n_beams, &model) };
+            let st = unsafe { obs(&set, r.start, r.end, cmap, cb.as_ptr(), n_beams, &cost_map) };
             assert_eq!(st, MCL_OK);
         }
         assert_eq!(bits_of(&store, layout), want, "layout {layout}");
@@ -191,19 +228,21 @@ fn robust_observation_matches_the_kernels_weigh() {
     let (cf, cq) = c_maps(&f, &q, cg);
     let fmap = DistanceMap::from_cells(g, 1.5, &f).unwrap();
     let qmap = DistanceMap::from_cells(g, 1.5, &q).unwrap();
-    let (fs, ff, fl) = (
+    let (fs, ff, fc, fl) = (
         mcl_robust_table_spec_fp32,
         mcl_robust_table_fill_fp32,
+        mcl_robust_cost_map_fill_fp32,
         MCL_ROBUST_TABLE_LEN_F32,
     );
-    let (us, uf, ul) = (
+    let (us, uf, uc, ul) = (
         mcl_robust_table_spec_u8,
         mcl_robust_table_fill_u8,
+        mcl_robust_cost_map_fill_u8,
         MCL_ROBUST_TABLE_LEN_U8,
     );
-    check_weigh::<f32, f32, _>(mcl_observation_robust_fp32, fs, ff, fl, &cf, &fmap);
-    check_weigh::<f32, u8, _>(mcl_observation_robust_fp32qm, us, uf, ul, &cq, &qmap);
-    check_weigh::<F16, u8, _>(mcl_observation_robust_fp16qm, us, uf, ul, &cq, &qmap);
+    check_weigh::<f32, f32, _>(mcl_observation_robust_fp32, fs, ff, fc, fl, &cf, &fmap);
+    check_weigh::<f32, u8, _>(mcl_observation_robust_fp32qm, us, uf, uc, ul, &cq, &qmap);
+    check_weigh::<F16, u8, _>(mcl_observation_robust_fp16qm, us, uf, uc, ul, &cq, &qmap);
 }
 
 #[test]
@@ -373,37 +412,86 @@ fn bad_tables_specs_ranges_and_factors_are_refused() {
         assert!(ft.iter().chain(&qt).all(|&e| e == 0), "nothing written");
         assert_eq!(fill_f(&fspec, 0, lf, &mut ft, lf), MCL_OK);
         assert_eq!(fill_q(&qspec, 0, lq, &mut qt, lq), MCL_OK);
-        // Observations: a table of the map's length at least, with the map's index base.
+        // Cost maps: a table of the map's kind and length, the map's length, ranges within it.
         let model = |t: &[u8], len, s: &MclRobustTableSpec| MclRobustTableModel {
             table: t.as_ptr(),
             table_len: len,
             lo: s.lo,
             nats_per_unit: s.nats_per_unit,
         };
-        let obs_f = |m: &MclRobustTableModel| {
+        let nc = cq.n_cells;
+        let (mut fc, mut qc) = (vec![0u8; nc as usize], vec![0u8; nc as usize]);
+        let cfill_f = |m: &MclRobustTableModel, a, b, c: &mut [u8], len| {
+            mcl_robust_cost_map_fill_fp32(m, &cf, a, b, c.as_mut_ptr(), len)
+        };
+        let cfill_q = |m: &MclRobustTableModel, a, b, c: &mut [u8], len| {
+            mcl_robust_cost_map_fill_u8(m, &cq, a, b, c.as_mut_ptr(), len)
+        };
+        let (mf, mq) = (model(&ft, lf, &fspec), model(&qt, lq, &qspec));
+        assert_eq!(
+            cfill_f(&model(&ft, lf - 1, &fspec), 0, nc, &mut fc, nc),
+            MCL_ERR_LENGTH
+        );
+        assert_eq!(
+            cfill_q(&model(&qt, lq - 1, &qspec), 0, nc, &mut qc, nc),
+            MCL_ERR_LENGTH
+        );
+        assert_eq!(
+            cfill_f(&model(&ft, lf, &qspec), 0, nc, &mut fc, nc),
+            MCL_ERR_PARAM
+        );
+        assert_eq!(
+            cfill_q(&model(&ft, lf, &fspec), 0, nc, &mut qc, nc),
+            MCL_ERR_PARAM
+        );
+        assert_eq!(cfill_q(&mq, 0, nc + 1, &mut qc, nc), MCL_ERR_LENGTH);
+        assert_eq!(cfill_q(&mq, 9, 8, &mut qc, nc), MCL_ERR_LENGTH);
+        assert_eq!(cfill_q(&mq, 0, 10, &mut qc, nc - 1), MCL_ERR_LENGTH);
+        assert_eq!(cfill_f(&mf, 0, nc, &mut fc, nc + 1), MCL_ERR_LENGTH);
+        assert_eq!(
+            mcl_robust_cost_map_fill_u8(null(), &cq, 0, nc, qc.as_mut_ptr(), nc),
+            MCL_ERR_NULL
+        );
+        assert_eq!(
+            mcl_robust_cost_map_fill_u8(&mq, null(), 0, nc, qc.as_mut_ptr(), nc),
+            MCL_ERR_NULL
+        );
+        assert_eq!(
+            mcl_robust_cost_map_fill_u8(&mq, &cq, 0, nc, null_mut(), nc),
+            MCL_ERR_NULL
+        );
+        assert!(fc.iter().chain(&qc).all(|&e| e == 0), "nothing written");
+        assert_eq!(cfill_f(&mf, 0, nc, &mut fc, nc), MCL_OK);
+        assert_eq!(cfill_q(&mq, 0, nc, &mut qc, nc), MCL_OK);
+        // Observations: a cost map of the map's length.
+        let costs = |c: &[u8], len, s: &MclRobustTableSpec| MclRobustCostMap {
+            cells: c.as_ptr(),
+            cells_len: len,
+            nats_per_unit: s.nats_per_unit,
+        };
+        let obs_f = |m: &MclRobustCostMap| {
             mcl_observation_robust_fp32(&set, 0, N as u32, &cf, beam.as_ptr(), 1, m)
         };
-        let obs_q = |m: &MclRobustTableModel| {
+        let obs_q = |m: &MclRobustCostMap| {
             mcl_observation_robust_fp32qm(&set, 0, N as u32, &cq, beam.as_ptr(), 1, m)
         };
-        let obs_h = |m: &MclRobustTableModel| {
+        let obs_h = |m: &MclRobustCostMap| {
             mcl_observation_robust_fp16qm(&hset, 0, N as u32, &cq, beam.as_ptr(), 1, m)
         };
-        assert_eq!(obs_f(&model(&ft, lf - 1, &fspec)), MCL_ERR_LENGTH);
-        assert_eq!(obs_f(&model(&qt, lq, &fspec)), MCL_ERR_LENGTH);
-        assert_eq!(obs_q(&model(&qt, lq - 1, &qspec)), MCL_ERR_LENGTH);
-        assert_eq!(obs_h(&model(&qt, lq - 1, &qspec)), MCL_ERR_LENGTH);
-        assert_eq!(obs_f(&model(&ft, lf, &qspec)), MCL_ERR_PARAM);
-        assert_eq!(obs_q(&model(&ft, lf, &fspec)), MCL_ERR_PARAM);
-        assert_eq!(obs_h(&model(&ft, lf, &fspec)), MCL_ERR_PARAM);
-        let mut m = model(&qt, lq, &qspec);
-        m.table = null();
+        assert_eq!(obs_f(&costs(&fc, nc - 1, &fspec)), MCL_ERR_LENGTH);
+        assert_eq!(obs_q(&costs(&qc, nc - 1, &qspec)), MCL_ERR_LENGTH);
+        assert_eq!(obs_h(&costs(&qc, nc - 1, &qspec)), MCL_ERR_LENGTH);
+        let mut longer = qc.clone();
+        longer.push(0);
+        assert_eq!(obs_q(&costs(&longer, nc + 1, &qspec)), MCL_ERR_LENGTH);
+        let mut m = costs(&qc, nc, &qspec);
+        m.cells = null();
         assert_eq!(obs_q(&m), MCL_ERR_NULL);
         assert_eq!(
             mcl_observation_robust_fp32qm(&set, 0, N as u32, &cq, beam.as_ptr(), 1, null()),
             MCL_ERR_NULL
         );
-        let m = model(&qt, lq, &qspec);
+        let m = costs(&qc, nc, &qspec);
         assert_eq!(
             mcl_observation_robust_fp32qm(&set, 0, N as u32 + 1, &cq, beam.as_ptr(), 1, &m),
             MCL_ERR_LENGTH
@@ -417,8 +505,12 @@ fn bad_tables_specs_ranges_and_factors_are_refused() {
             bits_of(&hstore, MCL_LAYOUT_SOA),
         );
         assert!(before == after, "refused calls leave the weights alone");
-        // A longer table than needed is fine (the first entries are read).
-        assert_eq!(obs_q(&model(&ft, lf, &qspec)), MCL_OK);
+        // A longer table than needed is fine for the fill (the first entries are read).
+        let mut c2 = vec![0u8; nc as usize];
+        assert_eq!(cfill_q(&model(&ft, lf, &qspec), 0, nc, &mut c2, nc), MCL_OK);
+        assert_eq!(obs_q(&costs(&c2, nc, &qspec)), MCL_OK);
+        assert_eq!(obs_f(&costs(&fc, nc, &fspec)), MCL_OK);
+        assert_eq!(obs_h(&m), MCL_OK);
         // Recovery factors: 0 < slow < fast <= 1, or both 0.
         let mut avg = MclAverages {
             w_slow: 0.25,
