@@ -5,8 +5,8 @@
 //! (8 workers), for each variant (fp32, fp32qm, fp16qm: `VARIANT=...`), and compares each
 //! update's pose estimate and resampling plan and the checksum of the final particle set with
 //! `driver::run_step` on the inputs of `examples/gap9-mcl/scenario.h`, rebuilt here, and the
-//! robust observation it runs once on the final set (the table filled by the 8 workers, the
-//! weighed set) with `kernels::robust::{fill, weigh}`. (Without `make`, it runs the Makefile's two
+//! robust observation it runs once on the final set (the table and its cost map filled by the 8
+//! workers, the weighed set) with `kernels::robust::{fill, cost_map_fill, weigh}`. (Without `make`, it runs the Makefile's two
 //! commands itself.) Each variant is also built for GAP9's ABI (`ISA=gap9`: the library for
 //! riscv32imc + Zfinx/Zhinx, ilp32, the C code by `mclsim-cc --isa gap9`) and run with
 //! `mclsim run --isa gap9`: the same bits.
@@ -23,7 +23,7 @@ use kernels::particles::{AosBuffers, AosMut, DoubleBuffer, Pose, Record};
 use kernels::partition::block_count;
 use kernels::pose::PoseSums;
 use kernels::rng::Rng;
-use kernels::robust::{fill, weigh, RobustParams, TableModel, TableSpec};
+use kernels::robust::{cost_map_fill, fill, weigh, CostMap, RobustParams, TableModel, TableSpec};
 use kernels::variant::{Fp16Qm, Fp32, Fp32Qm, VariantTypes};
 
 // scenario.h, in Rust.
@@ -71,7 +71,7 @@ fn fnv1a(bytes: &[u8]) -> u32 {
 }
 
 /// The lines main.c prints that carry results: `update K pose ... plan ...`, `checksum ...` and
-/// `robust table ... weighed ...`.
+/// `robust table ... costs ... weighed ...`.
 fn native<V: VariantTypes>() -> Vec<String> {
     let g = GridGeometry::new(MAP_W as u32, MAP_H as u32, 0.05, 0.0, 0.0).unwrap();
     let cells: Vec<u8> = (0..MAP_H)
@@ -163,14 +163,18 @@ fn native<V: VariantTypes>() -> Vec<String> {
     fill::<V::Cell>(&spec, 0, &mut table);
     let mut fin = front.to_vec();
     let model = TableModel::new(&table, &spec);
-    weigh(&mut AosMut(&mut fin), &map, &grid_beams, &model);
+    let mut costs = vec![0u8; CostMap::storage_len(map.geometry())];
+    cost_map_fill(&model, &map, 0, &mut costs);
+    let cost_map = CostMap::of(&map, &costs, &spec).unwrap();
+    weigh(&mut AosMut(&mut fin), &cost_map, &grid_beams);
     // SAFETY: as above.
     let bytes = unsafe {
         std::slice::from_raw_parts(fin.as_ptr().cast::<u8>(), std::mem::size_of_val(&fin[..]))
     };
     lines.push(format!(
-        "robust table {:08x} weighed {:08x}",
+        "robust table {:08x} costs {:08x} weighed {:08x}",
         fnv1a(&table),
+        fnv1a(&costs),
         fnv1a(bytes)
     ));
     lines

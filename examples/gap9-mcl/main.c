@@ -19,9 +19,11 @@
  * team's (the slowest worker's, barrier included). After the timed updates, one more fork
  * weighs the final set once with the robust observation model: every worker fills its share
  * of the table (mcl_robust_table_fill_M on mcl_core_share(MCL_ROBUST_TABLE_LEN_M, k, n)), a
- * barrier, then mcl_observation_robust_V on its particles. Printed: the pose estimate of each
- * update and the plan (as float bits), the FNV-1a checksum of the final set, the FNV-1a of the
- * robust table and of the set it weighed, and the ns per particle at 400 MHz per step of the
+ * barrier, its share of the cost map (mcl_robust_cost_map_fill_M on mcl_core_share(MAP_CELLS
+ * + 1, k, n): the table's entry for every distance cell), a barrier, then
+ * mcl_observation_robust_V on its particles. Printed: the pose estimate of each update and the
+ * plan (as float bits), the FNV-1a checksum of the final set, the FNV-1a of the robust table,
+ * of its cost map and of the set it weighed, and the ns per particle at 400 MHz per step of the
  * updates (Table I of the paper). tests/gap9_mcl.rs checks the bits against kernels::driver
  * and kernels::robust run natively on the same inputs (scenario.h).
  *
@@ -46,6 +48,7 @@ typedef uint8_t cell_t;
 #define OBSERVATION_MODEL mcl_observation_model_u8
 #define ROBUST_TABLE_SPEC mcl_robust_table_spec_u8
 #define ROBUST_TABLE_FILL mcl_robust_table_fill_u8
+#define ROBUST_COST_MAP_FILL mcl_robust_cost_map_fill_u8
 #define ROBUST_TABLE_LEN MCL_ROBUST_TABLE_LEN_U8
 #elif defined(VARIANT_fp32qm)
 #define VARIANT_NAME "fp32qm"
@@ -58,6 +61,7 @@ typedef uint8_t cell_t;
 #define OBSERVATION_MODEL mcl_observation_model_u8
 #define ROBUST_TABLE_SPEC mcl_robust_table_spec_u8
 #define ROBUST_TABLE_FILL mcl_robust_table_fill_u8
+#define ROBUST_COST_MAP_FILL mcl_robust_cost_map_fill_u8
 #define ROBUST_TABLE_LEN MCL_ROBUST_TABLE_LEN_U8
 #else
 #define VARIANT_NAME "fp32"
@@ -70,6 +74,7 @@ typedef float cell_t;
 #define OBSERVATION_MODEL mcl_observation_model_fp32
 #define ROBUST_TABLE_SPEC mcl_robust_table_spec_fp32
 #define ROBUST_TABLE_FILL mcl_robust_table_fill_fp32
+#define ROBUST_COST_MAP_FILL mcl_robust_cost_map_fill_fp32
 #define ROBUST_TABLE_LEN MCL_ROBUST_TABLE_LEN_F32
 #endif
 
@@ -95,6 +100,7 @@ PI_L1 static float prefix[NB + 1];
 PI_L1 static MclPoseSums pose_sums[NB];
 PI_L1 static MclGridBeam grid_beams[N_BEAMS];
 PI_L1 static uint8_t robust_table[ROBUST_TABLE_LEN];
+PI_L1 static uint8_t robust_costs[MAP_CELLS + 1];
 PI_L2 static uint8_t grid[MAP_CELLS];
 PI_L2 static uint32_t edt_scratch[MAP_CELLS + 3 * MAP_W];
 
@@ -109,6 +115,7 @@ struct update {
     MclObservationModel model;
     MclRobustTableSpec robust_spec;
     MclRobustTableModel robust_model;
+    MclRobustCostMap robust_costs;
     MclOdomIncrement inc;
     MclMotionNoise noise;
     MclRngKey key;
@@ -185,7 +192,8 @@ static void update_worker(void *arg)
 }
 
 /* The robust observation of the final set, once: each worker fills its share of the table,
- * then (after a barrier: every entry is built) weighs its particles with it. */
+ * then (after a barrier: every entry is built) its share of the cost map, then (after a
+ * barrier: every cell is built) weighs its particles with it. */
 static void robust_worker(void *arg)
 {
     struct update *u = (struct update *)arg;
@@ -195,8 +203,12 @@ static void robust_worker(void *arg)
     int32_t st = ROBUST_TABLE_FILL(&u->robust_spec, entries.start, entries.end, robust_table,
                                    ROBUST_TABLE_LEN);
     pi_cl_team_barrier();
+    MclRange cells = mcl_core_share(MAP_CELLS + 1, k, n);
+    st |= ROBUST_COST_MAP_FILL(&u->robust_model, &u->map, cells.start, cells.end, robust_costs,
+                               MAP_CELLS + 1);
+    pi_cl_team_barrier();
     st |= V(mcl_observation_robust)(&u->front, mine.start, mine.end, &u->map, grid_beams,
-                                      N_BEAMS, &u->robust_model);
+                                      N_BEAMS, &u->robust_costs);
     u->status[k] = st;
 }
 
@@ -290,6 +302,7 @@ static void cluster_main(void *arg)
     }
     u->robust_model = (MclRobustTableModel){robust_table, ROBUST_TABLE_LEN, u->robust_spec.lo,
                                             u->robust_spec.nats_per_unit};
+    u->robust_costs = (MclRobustCostMap){robust_costs, MAP_CELLS + 1, u->robust_spec.nats_per_unit};
     pi_cl_team_fork(cores, robust_worker, u);
     for (uint32_t k = 0; k < cores; k++)
         if (u->status[k] != MCL_OK) {
@@ -297,8 +310,9 @@ static void cluster_main(void *arg)
                    (int)u->status[k]);
             run->failed = 1;
         }
-    printf("robust table %08x weighed %08x\n",
+    printf("robust table %08x costs %08x weighed %08x\n",
            (unsigned)scenario_fnv1a(robust_table, ROBUST_TABLE_LEN),
+           (unsigned)scenario_fnv1a(robust_costs, MAP_CELLS + 1),
            (unsigned)scenario_fnv1a(u->front.records, N * sizeof(record_t)));
 
     uint64_t total = 0;
