@@ -11,6 +11,7 @@
 
 use crate::mcl::RunConfig;
 use kernels::map::GridGeometry;
+use kernels::params::ObsModel;
 use kernels::variant::Variant;
 use mailbox::plan::{plan, Capacity, Layout, Memory, PlanError, Shape};
 use mailbox::{MapPlacement, ParticleLayout, ParticlePlacement};
@@ -30,6 +31,9 @@ pub struct Query {
     pub geometry: GridGeometry,
     /// Distance map truncation, metres.
     pub r_max: f32,
+    /// The observation model: the robust one adds its table (L1) and its two cost maps (w h +
+    /// 1 bytes each, in the arena of the map: `mailbox::plan`).
+    pub obs_model: ObsModel,
 }
 
 /// Where a configuration that fits puts its buffers.
@@ -60,6 +64,7 @@ fn shape(q: &Query, map_at: MapPlacement) -> Result<Shape, PlanError> {
         particles_at: q.placement,
         layout: q.layout,
         map_at,
+        obs_model: q.obs_model,
         ..RunConfig::new(q.variant, q.cores)
     };
     Shape::from_config(&run.mailbox_config_for(
@@ -150,7 +155,32 @@ mod tests {
             max_beams: 16,
             geometry: GridGeometry::new(80, 80, 0.05, 0.0, 0.0).unwrap(),
             r_max: 1.5,
+            obs_model: ObsModel::Gaussian,
         }
+    }
+
+    #[test]
+    fn the_robust_model_counts_its_table_and_cost_maps() {
+        let cap = Capacity {
+            l1: 121_856,
+            l2: 1_400_000,
+        };
+        let g = query(1024, ParticlePlacement::L1);
+        let r = Query {
+            obs_model: ObsModel::ROBUST,
+            ..g
+        };
+        let (fg, fr) = (fit(&g, &cap).unwrap(), fit(&r, &cap).unwrap());
+        assert_eq!((fg.map_at, fr.map_at), (MapPlacement::L1, MapPlacement::L1));
+        // One f32 table (1,025 bytes) and two cost maps of 80 x 80 + 1 bytes, 8-byte aligned.
+        assert_eq!(fr.layout.table.len, 1025);
+        assert_eq!(fr.layout.l1_cost_maps.map(|c| c.len), [6401, 6401]);
+        let grown = fr.layout.l1_total - fg.layout.l1_total;
+        assert!(
+            (1025 + 2 * 6401..1025 + 2 * 6401 + 24).contains(&grown),
+            "{grown}"
+        );
+        assert_eq!(fr.layout.l2_total, fg.layout.l2_total);
     }
 
     #[test]

@@ -174,6 +174,7 @@ pub fn query(case: &Case) -> Query {
         max_beams: case.beams,
         geometry: geometry(),
         r_max: R_MAX,
+        obs_model: case.obs_model,
     }
 }
 

@@ -8,6 +8,7 @@
 use super::values::{self, List, Named, Placement};
 use anyhow::{bail, Result};
 use kernels::map::GridGeometry;
+use kernels::params::ObsModel;
 use kernels::variant::Variant;
 use mailbox::plan::{Capacity, Memory};
 use mailbox::{MapPlacement, ParticleLayout, ParticlePlacement};
@@ -141,6 +142,8 @@ pub fn main(a: Args) -> Result<i32> {
                             max_beams: 2 * b,
                             geometry,
                             r_max,
+                            // Eq. 1's footprint (the robust model's: `memory::Query`).
+                            obs_model: ObsModel::Gaussian,
                         });
                     }
                 }
