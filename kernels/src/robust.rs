@@ -659,7 +659,7 @@ mod tests {
                     } else {
                         0.1 + 1.7 * lcg(&mut s)
                     };
-                    let a = 6.283 * lcg(&mut s);
+                    let a = core::f32::consts::TAU * lcg(&mut s);
                     GridBeam {
                         x: r * a.cos() * inv,
                         y: r * a.sin() * inv,
@@ -671,7 +671,7 @@ mod tests {
             for _ in 0..n_p {
                 x.push(map.geometry().origin_x - 0.5 + (w_m + 1.0) * lcg(&mut s));
                 y.push(map.geometry().origin_y - 0.5 + (h_m + 1.0) * lcg(&mut s));
-                t.push(6.283 * lcg(&mut s) - 3.14);
+                t.push(core::f32::consts::TAU * lcg(&mut s) - core::f32::consts::PI);
                 wt.push(0.5 + lcg(&mut s));
             }
             let (mut x2, mut y2, mut t2, mut w2) = (x.clone(), y.clone(), t.clone(), wt.clone());
