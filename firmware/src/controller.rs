@@ -263,7 +263,17 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
             unsafe { from_raw_parts_mut(copy as *mut GridBeam, nb) }.copy_from_slice(out);
         }
         let sigma = sigma_of(s);
-        let cost_map = costs.current::<V::Cell>(sigma, cfg.rand_density, &map);
+        let cost_at = costs.current::<V::Cell>(sigma, cfg.rand_density, &map);
+        let cost_map = if cost_at == 0 {
+            None
+        } else {
+            let n = CostMap::storage_len(map.geometry());
+            // SAFETY: the plan sized the cost map w h + 1 bytes at `cost_at`; it stays built
+            // and unwritten until the next update's fork (`CostMaps`).
+            let cells = unsafe { from_raw_parts(cost_at as *const u8, n) };
+            let spec = TableSpec::new(sigma, cfg.rand_density, &map);
+            CostMap::of(&map, cells, &spec).ok()
+        };
         let task = StepTask {
             n: shape.particles,
             cores: shape.cores,
@@ -281,7 +291,6 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
             r_max: shape.r_max,
             model: ObservationModel::new(sigma, &map),
             cost_map,
-            nats_per_unit: TableSpec::new(sigma, cfg.rand_density, &map).nats_per_unit,
             beams: grid,
             beam_stride: layout.beam_stride,
             n_beams: input.beams,

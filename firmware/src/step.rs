@@ -42,7 +42,7 @@ use kernels::chunked::DrawWalk;
 use kernels::driver::DrawSplit;
 use kernels::map::{DistanceCell, DistanceMap, GridGeometry};
 use kernels::motion::{self, MotionNoise, OdomIncrement};
-use kernels::observation::{GridBeam, ObservationModel};
+use kernels::observation::{self, GridBeam, ObservationModel};
 use kernels::particles::{
     Aos, AosMut, ParticleRead, ParticleWrite, Pose, Real, Record, Soa, SoaMut,
 };
@@ -51,7 +51,7 @@ use kernels::pose::{self, PoseSums};
 use kernels::recovery::{self, Averages, Recovery};
 use kernels::resampling::{self, Plan};
 use kernels::rng::StepRng;
-use kernels::robust::{self, CostMap, Likelihood};
+use kernels::robust::{self, CostMap};
 use kernels::variant::VariantTypes;
 use mailbox::{regions, ParticleLayout};
 
@@ -91,11 +91,10 @@ pub struct StepTask {
     pub r_max: f32,
     /// Observation model constants (Eq. 1).
     pub model: ObservationModel,
-    /// Address of the robust model's cost map (w h + 1 bytes, complete, built by the
-    /// controller; in the arena of the map); 0 = Eq. 1.
-    pub cost_map: u32,
-    /// Nats per unit of the cost map (`TableSpec::nats_per_unit`).
-    pub nats_per_unit: f32,
+    /// The robust model's cost map (built by the controller before the fork, in the arena of
+    /// the map; the workers read it through this task, so its view is not copied onto their
+    /// small stacks); None = Eq. 1.
+    pub cost_map: Option<CostMap<'static>>,
     /// Address of this update's beams in grid units (worker k's copy at `k beam_stride`).
     pub beams: u32,
     /// Bytes between the workers' copies of the beams.
@@ -260,25 +259,30 @@ fn observe<E: Real, C: DistanceCell, L: SetLayout<E>>(
     map: &DistanceMap<'_, C>,
     beams: &[GridBeam],
 ) {
-    let lik = if t.cost_map == 0 {
-        Likelihood::Gaussian(t.model)
-    } else {
-        let n = CostMap::storage_len(&t.geometry);
-        // SAFETY: the controller built the cost map before the fork and does not write it
-        // during the task.
-        let cells = unsafe { from_raw_parts(t.cost_map as *const u8, n) };
-        match CostMap::new(t.geometry, cells, t.nats_per_unit) {
-            Ok(c) => Likelihood::Robust(c),
-            Err(_) => unreachable!("the cost map has the map's storage length"),
+    // Each model's kernel called directly, the cost map read through the task (worker 0's
+    // stack is near its limit: no `Likelihood` or cost-map view copied into this frame).
+    match &t.cost_map {
+        None => {
+            let m = &t.model;
+            if t.streamed {
+                let weigh = |w: &mut L::Write<'_>| observation::weigh(w, map, beams, m);
+                stream::observe::<E, L>(t, front, mine, bufs, resident, weigh);
+            } else {
+                // SAFETY: each worker writes its own particles only.
+                let mut w = unsafe { L::window(front, mine) };
+                observation::weigh(&mut w, map, beams, m);
+            }
         }
-    };
-    if t.streamed {
-        let weigh = |w: &mut L::Write<'_>| robust::weigh_with(w, map, beams, &lik);
-        stream::observe::<E, L>(t, front, mine, bufs, resident, weigh);
-    } else {
-        // SAFETY: each worker writes its own particles only.
-        let mut w = unsafe { L::window(front, mine) };
-        robust::weigh_with(&mut w, map, beams, &lik);
+        Some(costs) => {
+            if t.streamed {
+                let weigh = |w: &mut L::Write<'_>| robust::weigh(w, costs, beams);
+                stream::observe::<E, L>(t, front, mine, bufs, resident, weigh);
+            } else {
+                // SAFETY: as above.
+                let mut w = unsafe { L::window(front, mine) };
+                robust::weigh(&mut w, costs, beams);
+            }
+        }
     }
 }
 
