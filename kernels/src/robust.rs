@@ -29,9 +29,10 @@
 //! same, since every entry is a pure function of (sigma, r, r_max, entry index)). An entry is a
 //! cost in one byte: `round(-ll_k unit)`, with `unit` = [`MAX_COST`] / (ln(1 + r) - ln(r)) so
 //! that the largest cost, a beam no pose explains, is 254 ([`TableSpec`]); the observation does
-//! not index the table per beam but reads the cost map built from it (below). The rounding error is half a unit, cap / 508 nats per beam (0.009
-//! nats with the defaults at sigma = 0.35 m, smaller than the u8 map's own quantization error,
-//! up to d r_max / (255 sigma^2) = 0.05 nats at d = 1 m).
+//! not index the table per beam but reads the cost map built from it (below). The rounding
+//! error is half a unit, cap / 508 nats per beam (0.009 nats with the defaults at sigma =
+//! 0.35 m, smaller than the u8 map's own quantization error, up to d r_max / (255 sigma^2) =
+//! 0.05 nats at d = 1 m).
 //!
 //! - u8 map (fp32qm, fp16qm): 256 entries, entry q for the distance q r_max / 255: exact for
 //!   the map's values.
@@ -62,9 +63,9 @@
 //!
 //! Cost per beam: the Gaussian model's end-point transform and bounds check, then one byte load
 //! of the cost map and one integer add: the instructions of Eq. 1 on the u8 map (`lbu` + `mac`),
-//! fewer than Eq. 1 on the f32 map (`flw` + `fmadd.s`, an FPU chain), with no index arithmetic
-//! and no second, dependent load (the table form's f32 path clamped the cell's bits, subtracted
-//! a base, shifted, and loaded the entry). Per particle: one u32-to-f32 conversion, one
+//! integer ones where Eq. 1 on the f32 map has `flw` + `fmadd.s` (an FPU chain), no index
+//! arithmetic and no second, dependent load (the table form's f32 path clamped the cell's
+//! bits, subtracted a base, shifted, and loaded the entry). Per particle: one u32-to-f32 conversion, one
 //! multiply, one `exp`, as in the Gaussian model. Per sigma: [`fill`] costs one `exp` and one
 //! `ln` per table entry (about 60 f32 operations), [`cost_map_fill`] one map load, the index
 //! and one table load per cell.
