@@ -65,10 +65,10 @@
 //! of the cost map and one integer add: the instructions of Eq. 1 on the u8 map (`lbu` + `mac`),
 //! integer ones where Eq. 1 on the f32 map has `flw` + `fmadd.s` (an FPU chain), no index
 //! arithmetic and no second, dependent load (the table form's f32 path clamped the cell's
-//! bits, subtracted a base, shifted, and loaded the entry). Per particle: one u32-to-f32 conversion, one
-//! multiply, one `exp`, as in the Gaussian model. Per sigma: [`fill`] costs one `exp` and one
-//! `ln` per table entry (about 60 f32 operations), [`cost_map_fill`] one map load, the index
-//! and one table load per cell.
+//! bits, subtracted a base, shifted, and loaded the entry). Per particle: one u32-to-f32
+//! conversion, one multiply, one `exp`, as in the Gaussian model. Per sigma: [`fill`] costs one
+//! `exp` and one `ln` per table entry (about 60 f32 operations), [`cost_map_fill`] one map
+//! load, the index and one table load per cell.
 //!
 //! Memory: the table is `C::TABLE_LEN` bytes (256 u8 map, 1,025 f32 map), the cost map one byte
 //! per storage cell, w h + 1 ([`CostMap::storage_len`]): a quarter of the f32 map, as much as
