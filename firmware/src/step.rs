@@ -5,7 +5,7 @@
 //! | region | phase | who |
 //! |---|---|---|
 //! | 2 motion | `motion::predict` on the worker's particles (`core_particles`) | every worker |
-//! | 1 observation | `robust::weigh_with` (Eq. 1, or the robust model's table the controller built) on the same particles | every worker |
+//! | 1 observation | `robust::weigh_with` (Eq. 1, or the robust model's cost map the controller built) on the same particles | every worker |
 //! | 3 resampling | `resampling::block_sums` of the worker's blocks (`core_blocks`) | every worker |
 //! | | `Plan::new`: exclusive prefix, total, offset | worker 0 |
 //! | | `draw_by_destination` on `core_share`, or `draw_by_source` on the worker's blocks, into the back set | every worker |
@@ -42,7 +42,7 @@ use kernels::chunked::DrawWalk;
 use kernels::driver::DrawSplit;
 use kernels::map::{DistanceCell, DistanceMap, GridGeometry};
 use kernels::motion::{self, MotionNoise, OdomIncrement};
-use kernels::observation::{GridBeam, ObservationModel};
+use kernels::observation::{self, GridBeam, ObservationModel};
 use kernels::particles::{
     Aos, AosMut, ParticleRead, ParticleWrite, Pose, Real, Record, Soa, SoaMut,
 };
@@ -51,7 +51,7 @@ use kernels::pose::{self, PoseSums};
 use kernels::recovery::{self, Averages, Recovery};
 use kernels::resampling::{self, Plan};
 use kernels::rng::StepRng;
-use kernels::robust::{self, Likelihood, TableModel, TableSpec};
+use kernels::robust::{self, CostMap};
 use kernels::variant::VariantTypes;
 use mailbox::{regions, ParticleLayout};
 
@@ -91,11 +91,10 @@ pub struct StepTask {
     pub r_max: f32,
     /// Observation model constants (Eq. 1).
     pub model: ObservationModel,
-    /// Address of the robust model's likelihood table in L1 (complete, built by the
-    /// controller); 0 = Eq. 1.
-    pub table: u32,
-    /// What the table was computed from (its index scale and unit).
-    pub table_spec: TableSpec,
+    /// The robust model's cost map (built by the controller before the fork, in the arena of
+    /// the map; the workers read it through this task, so its view is not copied onto their
+    /// small stacks); None = Eq. 1.
+    pub cost_map: Option<CostMap<'static>>,
     /// Address of this update's beams in grid units (worker k's copy at `k beam_stride`).
     pub beams: u32,
     /// Bytes between the workers' copies of the beams.
@@ -260,21 +259,30 @@ fn observe<E: Real, C: DistanceCell, L: SetLayout<E>>(
     map: &DistanceMap<'_, C>,
     beams: &[GridBeam],
 ) {
-    let lik = if t.table == 0 {
-        Likelihood::Gaussian(t.model)
-    } else {
-        // SAFETY: the controller built the table before the fork and does not write it during
-        // the task.
-        let table = unsafe { from_raw_parts(t.table as *const u8, C::TABLE_LEN) };
-        Likelihood::Robust(TableModel::new(table, &t.table_spec))
-    };
-    if t.streamed {
-        let weigh = |w: &mut L::Write<'_>| robust::weigh_with(w, map, beams, &lik);
-        stream::observe::<E, L>(t, front, mine, bufs, resident, weigh);
-    } else {
-        // SAFETY: each worker writes its own particles only.
-        let mut w = unsafe { L::window(front, mine) };
-        robust::weigh_with(&mut w, map, beams, &lik);
+    // Each model's kernel called directly, the cost map read through the task (worker 0's
+    // stack is near its limit: no `Likelihood` or cost-map view copied into this frame).
+    match &t.cost_map {
+        None => {
+            let m = &t.model;
+            if t.streamed {
+                let weigh = |w: &mut L::Write<'_>| observation::weigh(w, map, beams, m);
+                stream::observe::<E, L>(t, front, mine, bufs, resident, weigh);
+            } else {
+                // SAFETY: each worker writes its own particles only.
+                let mut w = unsafe { L::window(front, mine) };
+                observation::weigh(&mut w, map, beams, m);
+            }
+        }
+        Some(costs) => {
+            if t.streamed {
+                let weigh = |w: &mut L::Write<'_>| robust::weigh(w, costs, beams);
+                stream::observe::<E, L>(t, front, mine, bufs, resident, weigh);
+            } else {
+                // SAFETY: as above.
+                let mut w = unsafe { L::window(front, mine) };
+                robust::weigh(&mut w, costs, beams);
+            }
+        }
     }
 }
 
