@@ -212,16 +212,21 @@ impl Machine {
         if let Some(o) = obs {
             self.flush_markers(o);
             let clock = self.clocks();
-            let mut view = View {
-                isa: self.isa,
-                harts: &mut self.harts,
-                bus: &mut self.bus,
-                clock: &clock,
-                asleep: &self.asleep,
-            };
+            let mut view = self.view(&clock);
             o.finish(&mut view, &outcome);
         }
         outcome
+    }
+
+    /// The machine as an observer sees it, with every core's clock `clock` ([`Machine::clocks`]).
+    fn view<'a>(&'a mut self, clock: &'a [u64]) -> View<'a> {
+        View {
+            isa: self.isa,
+            harts: &mut self.harts,
+            bus: &mut self.bus,
+            clock,
+            asleep: &self.asleep,
+        }
     }
 
     /// Every core's clock (timing mode) or cycle count (functional mode).
@@ -236,13 +241,7 @@ impl Machine {
     #[cold]
     fn observe_before(&mut self, o: &mut dyn Observer, c: usize) -> Flow {
         let clock = self.clocks();
-        let mut view = View {
-            isa: self.isa,
-            harts: &mut self.harts,
-            bus: &mut self.bus,
-            clock: &clock,
-            asleep: &self.asleep,
-        };
+        let mut view = self.view(&clock);
         o.before(&mut view, c)
     }
 
@@ -265,13 +264,7 @@ impl Machine {
             .then_some(self.bus.last_access)
         });
         let clock = self.clocks();
-        let mut view = View {
-            isa: self.isa,
-            harts: &mut self.harts,
-            bus: &mut self.bus,
-            clock: &clock,
-            asleep: &self.asleep,
-        };
+        let mut view = self.view(&clock);
         let r = Retired {
             core: c,
             before,
