@@ -12,6 +12,7 @@
 //! with `--placement l2`) is what the comparison is about and is left out of the match.
 
 use crate::flame::folded::FunctionRow;
+use emulator::counters::STALL_CAUSES;
 use serde_json::{json, Map, Value};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -90,10 +91,10 @@ fn flame(config: &mut Config, v: &Value) -> Result<(), String> {
             .as_object()
             .ok_or_else(|| bad("stall_cycles"))?
         {
-            let stall = crate::flame::STALLS.iter().find(|s| s.counter == cause);
+            let stall = STALL_CAUSES.iter().find(|&&s| s == cause);
             let n = n.as_u64().ok_or_else(|| bad("stall count"))?;
             row.stalls
-                .insert(stall.ok_or_else(|| bad("stall cause"))?.counter, n);
+                .insert(stall.ok_or_else(|| bad("stall cause"))?, n);
         }
         functions.push(row);
     }
@@ -142,9 +143,9 @@ fn run(v: &Map<String, Value>) -> Result<Side, String> {
             format!("core {n}"),
             number(&core["cycles"], "a core's cycles")?,
         ));
-        for s in &crate::flame::STALLS {
-            if let Some(x) = core.get(s.counter) {
-                *c.stalls.entry(s.counter.into()).or_insert(0.0) += number(x, s.counter)?;
+        for s in STALL_CAUSES {
+            if let Some(x) = core.get(s) {
+                *c.stalls.entry(s.into()).or_insert(0.0) += number(x, s)?;
             }
         }
     }

@@ -170,14 +170,20 @@ fn firmware_folded_counts_sum_to_each_cores_cycles_and_counters() {
             "core {}",
             c.core
         );
-        for s in &STALLS {
+        for (k, frame) in STALLS.iter().enumerate() {
             let sum: u64 = profile
                 .stacks
                 .iter()
-                .filter(|((core, f), _)| *core == c.core && f.last().is_some_and(|l| l == s.frame))
+                .filter(|((core, f), _)| *core == c.core && f.last().is_some_and(|l| l == frame))
                 .map(|(_, n)| n)
                 .sum();
-            assert_eq!(sum, (s.read)(&c.counters), "core {} {}", c.core, s.counter);
+            let counter = emulator::counters::STALL_CAUSES[k];
+            assert_eq!(
+                sum,
+                c.counters.stall_cycles()[k],
+                "core {} {counter}",
+                c.core
+            );
         }
     }
     let l2: u64 = active.iter().map(|c| c.counters.l2_wait).sum();

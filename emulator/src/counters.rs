@@ -51,6 +51,21 @@ pub struct Counters {
     pub periph_stall: u64,
 }
 
+/// The counters that count stall cycles (the others count events), in [`NAMES`] order, as
+/// [`Counters::stall_cycles`] reads them.
+pub const STALL_CAUSES: [&str; 10] = [
+    "load_stall",
+    "jump_stall",
+    "icache_stall",
+    "tcdm_contention",
+    "fpu_contention",
+    "fpu_stall",
+    "l2_wait",
+    "sleep",
+    "muldiv_stall",
+    "periph_stall",
+];
+
 /// Counter names in `mhpmcounter` order starting at 3, as reports print them.
 pub const NAMES: [&str; 15] = [
     "load_stall",
@@ -74,6 +89,22 @@ impl Counters {
     /// The event counted by `mhpmcounter{n}`, if any.
     pub fn hpm(&self, n: u32) -> Option<u64> {
         self.events().get(n.checked_sub(3)? as usize).copied()
+    }
+
+    /// The stall cycles by cause, as [`STALL_CAUSES`] lists them.
+    pub fn stall_cycles(&self) -> [u64; 10] {
+        [
+            self.load_stall,
+            self.jump_stall,
+            self.icache_stall,
+            self.tcdm_contention,
+            self.fpu_contention,
+            self.fpu_stall,
+            self.l2_wait,
+            self.sleep,
+            self.muldiv_stall,
+            self.periph_stall,
+        ]
     }
 
     /// The events in `mhpmcounter` order (3, 4, ...), as [`NAMES`] lists them.

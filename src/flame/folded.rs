@@ -12,6 +12,7 @@
 use super::stack::{Frame, Tree};
 use super::symbols::Symbols;
 use super::STALLS;
+use emulator::counters::STALL_CAUSES;
 use serde_json::{json, Value};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -51,7 +52,7 @@ pub struct FunctionRow {
 
 /// The stall cause whose pseudo-frame is `frame`.
 pub fn stall_of(frame: &str) -> Option<usize> {
-    STALLS.iter().position(|s| s.frame == frame)
+    STALLS.iter().position(|&s| s == frame)
 }
 
 impl Profile {
@@ -79,7 +80,7 @@ impl Profile {
             for (k, &s) in node.stalls.iter().enumerate() {
                 if s > 0 {
                     let mut f = frames.clone();
-                    f.push(STALLS[k].frame.to_string());
+                    f.push(STALLS[k].to_string());
                     *stacks.entry((core, f)).or_insert(0) += s;
                 }
             }
@@ -122,7 +123,7 @@ impl Profile {
             let row = rows.entry(leaf).or_default();
             row.self_cycles += n;
             if let Some(k) = stall {
-                *row.stalls.entry(STALLS[k].counter).or_insert(0) += n;
+                *row.stalls.entry(STALL_CAUSES[k]).or_insert(0) += n;
             }
             let distinct: BTreeSet<&str> = funcs.iter().map(String::as_str).collect();
             for f in distinct {

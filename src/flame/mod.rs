@@ -23,66 +23,20 @@ use emulator::Outcome;
 use stack::{Frame, Stack, Tree};
 use symbols::Symbols;
 
-/// A stall cause: its counter's name (`emulator::counters::NAMES`), its pseudo-frame, and how
-/// to read it.
-pub struct Stall {
-    pub counter: &'static str,
-    pub frame: &'static str,
-    pub read: fn(&Counters) -> u64,
-}
-
-/// The stall causes, each a pseudo-frame under the function that stalled.
-pub const STALLS: [Stall; 10] = [
-    Stall {
-        counter: "load_stall",
-        frame: "[load stall]",
-        read: |c| c.load_stall,
-    },
-    Stall {
-        counter: "jump_stall",
-        frame: "[jump stall]",
-        read: |c| c.jump_stall,
-    },
-    Stall {
-        counter: "icache_stall",
-        frame: "[icache stall]",
-        read: |c| c.icache_stall,
-    },
-    Stall {
-        counter: "tcdm_contention",
-        frame: "[tcdm contention]",
-        read: |c| c.tcdm_contention,
-    },
-    Stall {
-        counter: "fpu_contention",
-        frame: "[fpu contention]",
-        read: |c| c.fpu_contention,
-    },
-    Stall {
-        counter: "fpu_stall",
-        frame: "[fpu stall]",
-        read: |c| c.fpu_stall,
-    },
-    Stall {
-        counter: "l2_wait",
-        frame: "[l2 wait]",
-        read: |c| c.l2_wait,
-    },
-    Stall {
-        counter: "sleep",
-        frame: "[sleep]",
-        read: |c| c.sleep,
-    },
-    Stall {
-        counter: "muldiv_stall",
-        frame: "[muldiv stall]",
-        read: |c| c.muldiv_stall,
-    },
-    Stall {
-        counter: "periph_stall",
-        frame: "[periph stall]",
-        read: |c| c.periph_stall,
-    },
+/// The stall causes' pseudo-frames, each under the function that stalled, in
+/// `emulator::counters::STALL_CAUSES` order (the counter of `STALLS[k]` is `STALL_CAUSES[k]`,
+/// read by `Counters::stall_cycles`).
+pub const STALLS: [&str; 10] = [
+    "[load stall]",
+    "[jump stall]",
+    "[icache stall]",
+    "[tcdm contention]",
+    "[fpu contention]",
+    "[fpu stall]",
+    "[l2 wait]",
+    "[sleep]",
+    "[muldiv stall]",
+    "[periph stall]",
 ];
 
 /// The registers that link a call: `ra` (x1) and `t0` (x5, the alternate link register).
@@ -162,8 +116,7 @@ impl Flame {
         let node = &mut self.tree.nodes[core.stack.top()];
         let cycles = cycle.saturating_sub(core.cycle);
         let mut stalled = 0u64;
-        for (k, s) in STALLS.iter().enumerate() {
-            let now = (s.read)(counters);
+        for (k, now) in counters.stall_cycles().into_iter().enumerate() {
             let d = now.saturating_sub(core.stalls[k]);
             node.stalls[k] += d;
             stalled += d;

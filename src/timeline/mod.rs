@@ -40,7 +40,8 @@ pub use json::estimate;
 /// The most events a timeline keeps.
 pub const MAX_EVENTS: usize = 1_000_000;
 
-/// The stall causes sampled on the counter tracks (the [`Counters`] fields of those names).
+/// The stall causes sampled on the counter tracks: `emulator::counters::STALL_CAUSES` but
+/// `sleep` (which the sleep slices show).
 pub const CAUSES: [&str; 9] = [
     "load_stall",
     "jump_stall",
@@ -53,18 +54,10 @@ pub const CAUSES: [&str; 9] = [
     "periph_stall",
 ];
 
+/// The stall cycles of [`CAUSES`] in `k`: `Counters::stall_cycles` without `sleep` (index 7).
 fn causes(k: &Counters) -> [u64; 9] {
-    [
-        k.load_stall,
-        k.jump_stall,
-        k.icache_stall,
-        k.tcdm_contention,
-        k.fpu_contention,
-        k.fpu_stall,
-        k.l2_wait,
-        k.muldiv_stall,
-        k.periph_stall,
-    ]
+    let a = k.stall_cycles();
+    [a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[8], a[9]]
 }
 
 /// Cycles `start..end` (end exclusive) of a run.
@@ -496,5 +489,22 @@ impl Timeline {
                 done,
             },
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn causes_are_the_stall_causes_but_sleep() {
+        let all = emulator::counters::STALL_CAUSES;
+        let want: Vec<&str> = all.iter().copied().filter(|&c| c != "sleep").collect();
+        assert_eq!(CAUSES.to_vec(), want);
+        let mut k = Counters::default();
+        k.sleep = 7;
+        k.l2_wait = 3;
+        k.muldiv_stall = 5;
+        assert_eq!(causes(&k), [0, 0, 0, 0, 0, 0, 3, 5, 0]);
     }
 }
