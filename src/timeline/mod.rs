@@ -501,10 +501,12 @@ mod tests {
         let all = emulator::counters::STALL_CAUSES;
         let want: Vec<&str> = all.iter().copied().filter(|&c| c != "sleep").collect();
         assert_eq!(CAUSES.to_vec(), want);
-        let mut k = Counters::default();
-        k.sleep = 7;
-        k.l2_wait = 3;
-        k.muldiv_stall = 5;
+        let k = Counters {
+            sleep: 7,
+            l2_wait: 3,
+            muldiv_stall: 5,
+            ..Counters::default()
+        };
         assert_eq!(causes(&k), [0, 0, 0, 0, 0, 0, 3, 5, 0]);
     }
 }
