@@ -38,13 +38,14 @@ use crate::isa::profile::Isa;
 use crate::isa::{self, Class, Exception, Next};
 use crate::loader::{LoadError, Program};
 use crate::memory::{Bus, Stop};
-use crate::observe::{Flow, Marker, Observer, Retired, View};
+use crate::observe::{Flow, Marker, Observer};
 use crate::outcome::{CoreStats, Exit, Outcome};
 use crate::scheduler;
 use crate::timing::{ClusterTiming, Executed};
 
 mod fast;
 mod hwloop;
+mod observed;
 use fast::Cursor;
 
 /// Instructions a core runs before the next core's turn when several cores run functionally.
@@ -216,81 +217,6 @@ impl Machine {
             o.finish(&mut view, &outcome);
         }
         outcome
-    }
-
-    /// The machine as an observer sees it, with every core's clock `clock` ([`Machine::clocks`]).
-    fn view<'a>(&'a mut self, clock: &'a [u64]) -> View<'a> {
-        View {
-            isa: self.isa,
-            harts: &mut self.harts,
-            bus: &mut self.bus,
-            clock,
-            asleep: &self.asleep,
-        }
-    }
-
-    /// Every core's clock (timing mode) or cycle count (functional mode).
-    fn clocks(&self) -> Vec<u64> {
-        match &self.timing {
-            Some(t) => t.clock[..self.harts.len()].to_vec(),
-            None => self.harts.iter().map(|h| h.cycle).collect(),
-        }
-    }
-
-    /// Ask the observer before core `c`'s next instruction.
-    #[cold]
-    fn observe_before(&mut self, o: &mut dyn Observer, c: usize) -> Flow {
-        let clock = self.clocks();
-        let mut view = self.view(&clock);
-        o.before(&mut view, c)
-    }
-
-    /// Tell the observer of core `c`'s instruction (state before it: `before`), then of the
-    /// markers it stored.
-    #[cold]
-    fn observe_retired(
-        &mut self,
-        o: &mut dyn Observer,
-        c: usize,
-        before: &Hart,
-        issued: Option<crate::timing::Issued>,
-    ) {
-        let inst = self.cache.get(before.pc, &mut self.bus).ok().copied();
-        let access = inst.and_then(|i| {
-            matches!(
-                i.class,
-                Class::Load | Class::Store | Class::Amo | Class::EventLoad
-            )
-            .then_some(self.bus.last_access)
-        });
-        let clock = self.clocks();
-        let mut view = self.view(&clock);
-        let r = Retired {
-            core: c,
-            before,
-            inst: inst.as_ref(),
-            issued,
-            access,
-        };
-        o.retired(&mut view, &r);
-        self.flush_markers(o);
-    }
-
-    /// Tell the observer of the markers stored and of what the DMA and the event unit did.
-    fn flush_markers(&mut self, o: &mut dyn Observer) {
-        for m in std::mem::take(&mut self.marker_log) {
-            o.marker(&m);
-        }
-        if let Some(r) = self.bus.dma.records.as_mut().filter(|r| !r.is_empty()) {
-            for d in r.drain(..) {
-                o.dma(&d);
-            }
-        }
-        if let Some(r) = self.bus.eu.records.as_mut().filter(|r| !r.is_empty()) {
-            for e in r.drain(..) {
-                o.event_unit(&e);
-            }
-        }
     }
 
     /// At the end of a timed run: the accesses cores left for later are made (in core order;
