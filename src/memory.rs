@@ -31,8 +31,8 @@ pub struct Query {
     pub geometry: GridGeometry,
     /// Distance map truncation, metres.
     pub r_max: f32,
-    /// The observation model: the robust one adds its table (L1) and its two cost maps (w h +
-    /// 1 bytes each, in the arena of the map: `mailbox::plan`).
+    /// The observation model: the robust one adds its table (L1) and its cost map (w h + 1
+    /// bytes, in the arena of the map: `mailbox::plan`).
     pub obs_model: ObsModel,
 }
 
@@ -160,7 +160,7 @@ mod tests {
     }
 
     #[test]
-    fn the_robust_model_counts_its_table_and_cost_maps() {
+    fn the_robust_model_counts_its_table_and_cost_map() {
         let cap = Capacity {
             l1: 121_856,
             l2: 1_400_000,
@@ -172,14 +172,11 @@ mod tests {
         };
         let (fg, fr) = (fit(&g, &cap).unwrap(), fit(&r, &cap).unwrap());
         assert_eq!((fg.map_at, fr.map_at), (MapPlacement::L1, MapPlacement::L1));
-        // One f32 table (1,025 bytes) and two cost maps of 80 x 80 + 1 bytes, 8-byte aligned.
+        // One f32 table (1,025 bytes) and one cost map of 80 x 80 + 1 bytes, 8-byte aligned.
         assert_eq!(fr.layout.table.len, 1025);
-        assert_eq!(fr.layout.l1_cost_maps.map(|c| c.len), [6401, 6401]);
+        assert_eq!(fr.layout.l1_cost_map.len, 6401);
         let grown = fr.layout.l1_total - fg.layout.l1_total;
-        assert!(
-            (1025 + 2 * 6401..1025 + 2 * 6401 + 24).contains(&grown),
-            "{grown}"
-        );
+        assert!((1025 + 6401..1025 + 6401 + 16).contains(&grown), "{grown}");
         assert_eq!(fr.layout.l2_total, fg.layout.l2_total);
     }
 

@@ -1,8 +1,9 @@
 //! The robust observation model and the augmented-MCL recovery on the emulated cluster against
 //! the host kernels: bit-identical particles, poses and total weights on the host (1 core, the
 //! other resampling split), on 1 and 8 emulated workers, in L1 and streamed from L2, for every
-//! variant, and with the gap9 build; and both features change the result (the tests are not
-//! vacuous). The inputs are the profile scenario's with a collapse of the likelihood, as after a
+//! variant, and with the gap9 build, with a fixed sigma (the firmware's cost map) and annealed
+//! (its per-update tables); and both features change the result (the tests are not vacuous).
+//! The recovery's injection probability of every update is compared too. The inputs are the profile scenario's with a collapse of the likelihood, as after a
 //! kidnapping: in the first 4 updates every beam reads 5 cm (short beams that end near the
 //! particles, where the distance map is small: mean likelihood near 50), from update 4 on the
 //! scenario's beams, which almost no particle explains (mean likelihood near 1e-7).
@@ -10,7 +11,7 @@
 use emulator::isa::profile::Isa;
 use kernels::driver::DrawSplit;
 use kernels::observation::Beam;
-use kernels::params::{ObsModel, Recovery};
+use kernels::params::{Anneal, ObsModel, Recovery};
 use kernels::particles::Particle;
 use kernels::variant::Variant;
 use mailbox::{ParticleLayout, ParticlePlacement};
@@ -53,6 +54,19 @@ fn config(variant: Variant, cores: u32, obs: ObsModel, recovery: Recovery) -> Ru
     }
 }
 
+/// The first 3 updates annealed (the table form on the firmware), the rest at sigma_obs (the
+/// cost map built before the first update).
+const SOME_ANNEALED: Anneal = Anneal {
+    factor: 3.0,
+    updates: 3,
+};
+
+/// Every update annealed: the firmware builds no cost map.
+const ALL_ANNEALED: Anneal = Anneal {
+    factor: 3.0,
+    updates: 2 * STEPS,
+};
+
 const FAST: Recovery = Recovery {
     alpha_slow: 0.01,
     alpha_fast: 0.5,
@@ -62,13 +76,14 @@ const FAST: Recovery = Recovery {
 /// returns the final particles.
 fn check(cfg: &RunConfig, inp: &Inputs) -> Vec<[u32; 4]> {
     let what = format!(
-        "{} x{} {} {} {:?} recovery {:?}",
+        "{} x{} {} {} {:?} recovery {:?} {:?}",
         cfg.variant.name(),
         cfg.cores,
         cfg.particles_at.name(),
         cfg.obs_model.name(),
         cfg.isa,
-        cfg.recovery
+        cfg.recovery,
+        cfg.anneal
     );
     let emu = run_emulated(cfg, inp).unwrap_or_else(|e| panic!("{what}: {e}"));
     let one = RunConfig {
@@ -90,6 +105,11 @@ fn check(cfg: &RunConfig, inp: &Inputs) -> Vec<[u32; 4]> {
             b.total_weight.to_bits(),
             "{what}: update {s}"
         );
+        assert_eq!(
+            a.p_inject.to_bits(),
+            b.p_inject.to_bits(),
+            "{what}: update {s}"
+        );
     }
     let e: Vec<_> = emu.particles.iter().map(bits).collect();
     let h: Vec<_> = host.particles.iter().map(bits).collect();
@@ -108,15 +128,18 @@ fn robust_model_and_recovery_are_bit_exact_on_1_and_8_cores_in_l1_and_streamed()
         for placement in [ParticlePlacement::L1, ParticlePlacement::L2Streamed] {
             for cores in [1, 8] {
                 let mut finals = Vec::new();
-                for (obs, rec) in [
-                    (ObsModel::Gaussian, Recovery::OFF),
-                    (ObsModel::ROBUST, Recovery::OFF),
-                    (ObsModel::ROBUST, FAST),
-                    (ObsModel::Gaussian, FAST),
+                for (obs, rec, anneal) in [
+                    (ObsModel::Gaussian, Recovery::OFF, Anneal::OFF),
+                    (ObsModel::ROBUST, Recovery::OFF, Anneal::OFF),
+                    (ObsModel::ROBUST, FAST, Anneal::OFF),
+                    (ObsModel::Gaussian, FAST, Anneal::OFF),
+                    (ObsModel::ROBUST, FAST, SOME_ANNEALED),
+                    (ObsModel::ROBUST, Recovery::OFF, ALL_ANNEALED),
                 ] {
                     let cfg = RunConfig {
                         particles_at: placement,
                         chunk: 24,
+                        anneal,
                         ..config(variant, cores, obs, rec)
                     };
                     finals.push(check(&cfg, &inp));
@@ -127,6 +150,9 @@ fn robust_model_and_recovery_are_bit_exact_on_1_and_8_cores_in_l1_and_streamed()
                 assert!(finals[0] != finals[1], "{v}: robust = gaussian");
                 assert!(finals[1] != finals[2], "{v}: no injection (robust)");
                 assert!(finals[0] != finals[3], "{v}: no injection (gaussian)");
+                // Annealing changes the particles: its updates weigh through their own tables.
+                assert!(finals[2] != finals[4], "{v}: annealing = fixed sigma");
+                assert!(finals[1] != finals[5], "{v}: annealing = fixed sigma");
             }
         }
     }
@@ -136,7 +162,10 @@ fn robust_model_and_recovery_are_bit_exact_on_1_and_8_cores_in_l1_and_streamed()
 fn the_gap9_build_runs_the_robust_model_and_recovery_with_the_same_bits() {
     for variant in Variant::ALL {
         let inp = scenario(variant, 128);
-        let corev = config(variant, 8, ObsModel::ROBUST, FAST);
+        let corev = RunConfig {
+            anneal: SOME_ANNEALED,
+            ..config(variant, 8, ObsModel::ROBUST, FAST)
+        };
         let a = check(&corev, &inp);
         let b = check(
             &RunConfig {

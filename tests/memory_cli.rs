@@ -54,8 +54,8 @@ fn sizes_match_the_plan_computed_by_hand() {
     l1 = up8(l1 + 20 * blocks) + 8 * beam_stride;
     assert_eq!(r["l1_used"], l1, "{r}");
     // L2: set A (the initial and final set), the map, 16 bytes of odometry, 16 beams of 8 bytes
-    // and 20 bytes of results per update.
-    let l2 = up8(set + map) + 4 * 16 + 4 * 16 * 8 + 4 * 20;
+    // and 24 bytes of results per update.
+    let l2 = up8(set + map) + 4 * 16 + 4 * 16 * 8 + 4 * 24;
     assert_eq!(r["l2_used"], l2, "{r}");
     assert_eq!(r["l1_spare"], r["l1_arena"].as_u64().unwrap() - l1);
 
@@ -78,7 +78,7 @@ fn sizes_match_the_plan_computed_by_hand() {
     let set = 4 * stride;
     let map = 80 * 80 + 1;
     let blocks = 4096 / 16;
-    let l2 = up8(2 * set + map) + 4 * 16 + 4 * 16 * 8 + 4 * 20;
+    let l2 = up8(2 * set + map) + 4 * 16 + 4 * 16 * 8 + 4 * 24;
     assert_eq!(r["l2_used"], l2, "{r}");
     let mut l1 = up8(map);
     l1 = up8(l1 + 4 * (blocks + 1));

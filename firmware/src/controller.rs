@@ -2,11 +2,10 @@
 //! plan (`mailbox::plan`, the same function the host ran), places the map and the particles,
 //! forks one task per update to the workers, writes the per-update outputs, and reports.
 //!
-//! Robust observation model: the cost map of each update's sigma (`kernels::robust::CostMap`:
-//! the likelihood table of the sigma, built into the controller's scratch table in L1, mapped
-//! over the distance map's cells) is built by the controller, the first at start-up (region 6),
-//! each next one while the workers run the update before it (two buffers, [`CostMaps`], in the
-//! arena of the map: `mailbox::plan`); with a fixed sigma one cost map serves the whole run.
+//! Robust observation model (`crate::likelihood`): before the first update (region 6) the
+//! controller forks the build of the fixed sigma's cost map to the workers, if any update uses
+//! that sigma; each update then carries that cost map, or, annealed, the table of its own sigma
+//! for the workers to fill.
 //!
 //! Per update s (region 5 on the controller): read `steps_in[s]`, scale its beams to grid units
 //! into L1 (`observation::to_grid_beams`; one copy per worker, see `mailbox::plan`), build the [`StepTask`] with the random keys
@@ -17,14 +16,14 @@
 use core::ptr::{addr_of, addr_of_mut};
 use core::slice::{from_raw_parts, from_raw_parts_mut};
 
-use kernels::map::{DistanceCell, DistanceMap, MapError};
+use kernels::map::{DistanceMap, MapError};
 use kernels::motion::MotionNoise;
 use kernels::observation::{to_grid_beams, GridBeam, ObservationModel};
 use kernels::params::Anneal;
 use kernels::recovery::{Averages, Recovery};
 use kernels::resampling::Plan;
 use kernels::rng::Rng;
-use kernels::robust::{cost_map_fill, fill, CostMap, TableModel, TableSpec};
+use kernels::robust::{CostMap, TableSpec};
 use kernels::variant::{Fp16Qm, Fp32, Fp32Qm, Variant, VariantTypes};
 use mailbox::plan::{plan, Capacity, Layout, PlanError, Shape};
 use mailbox::records::{BeamIn, StepIn, StepOut};
@@ -33,67 +32,9 @@ use mailbox::{regions, Config, MapPlacement, ParticlePlacement, VERSION};
 
 use crate::hw::{region_begin, region_end};
 use crate::image::{self, L1_ARENA_SIZE, L2_ARENA_SIZE};
+use crate::likelihood::{build_entry, BuildTask, Robust};
 use crate::step::{step_entry, StepResults, StepTask};
 use crate::{dma, hw, team};
-
-/// The robust model's cost maps: two buffers of w h + 1 bytes (in the arena of the map), the
-/// scratch table they are built through (L1) and the sigma each holds (NaN: none). The update's
-/// cost map is the one that holds its sigma; [`CostMaps::prepare`] builds the next sigma's into
-/// the other buffer, which no worker reads (the controller runs it during the fork of the update
-/// before). With a fixed sigma the one cost map built at start-up serves every update.
-struct CostMaps {
-    at: [u32; 2],
-    table: u32,
-    sigma: [f32; 2],
-    cur: usize,
-}
-
-impl CostMaps {
-    fn new(robust: bool, at: [u32; 2], table: u32) -> CostMaps {
-        CostMaps {
-            at: if robust { at } else { [0, 0] },
-            table,
-            sigma: [f32::NAN; 2],
-            cur: 0,
-        }
-    }
-
-    /// Make sure a buffer holds the cost map of `sigma`, building it in the buffer not in use.
-    fn prepare<C: DistanceCell>(&mut self, sigma: f32, density: f32, map: &DistanceMap<'_, C>) {
-        let held = |k: usize| self.sigma[k].to_bits() == sigma.to_bits();
-        if self.at[0] == 0 || held(0) || held(1) {
-            return;
-        }
-        let k = if self.sigma[self.cur].is_nan() {
-            self.cur
-        } else {
-            self.cur ^ 1
-        };
-        let spec = TableSpec::new(sigma, density, map);
-        // SAFETY: the plan sized the table and two cost maps there; only the controller uses
-        // the table, and no worker reads cost map k (struct docs).
-        let table = unsafe { from_raw_parts_mut(self.table as *mut u8, C::TABLE_LEN) };
-        fill::<C>(&spec, 0, table);
-        let n = CostMap::storage_len(map.geometry());
-        let out = unsafe { from_raw_parts_mut(self.at[k] as *mut u8, n) };
-        cost_map_fill(&TableModel::new(table, &spec), map, 0, out);
-        self.sigma[k] = sigma;
-    }
-
-    /// The address of the cost map of `sigma` (0 for Eq. 1), built now if no buffer holds it.
-    fn current<C: DistanceCell>(
-        &mut self,
-        sigma: f32,
-        density: f32,
-        map: &DistanceMap<'_, C>,
-    ) -> u32 {
-        self.prepare(sigma, density, map);
-        if self.sigma[self.cur ^ 1].to_bits() == sigma.to_bits() {
-            self.cur ^= 1;
-        }
-        self.at[self.cur]
-    }
-}
 
 /// An error status with its details.
 struct Failure {
@@ -225,17 +166,30 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
     };
     let mut averages = Averages::default();
     team::configure(shape.cores);
-    // The robust model's two cost maps (`CostMaps`): the first is built here, each next one
-    // while the workers run the update before it.
+    // The robust model: the fixed sigma's cost map, built by the workers before the first
+    // update if an update uses it (annealing decreases sigma to sigma_obs: the last one does).
     let sigma_of = |s: u32| anneal.sigma(cfg.sigma_obs, cfg.first_step.wrapping_add(s));
+    let fixed = cfg.sigma_obs;
+    let table_at = l1 + layout.table.offset;
     let cost_at = match shape.map_at {
-        MapPlacement::L1 => layout.l1_cost_maps.map(|c| l1 + c.offset),
-        MapPlacement::L2 => layout.l2_cost_maps.map(|c| l2 + c.offset),
+        MapPlacement::L1 => l1 + layout.l1_cost_map.offset,
+        MapPlacement::L2 => l2 + layout.l2_cost_map.offset,
     };
-    let mut costs = CostMaps::new(shape.robust, cost_at, l1 + layout.table.offset);
-    if shape.robust && shape.steps > 0 {
+    let has_costs =
+        shape.robust && shape.steps > 0 && sigma_of(shape.steps - 1).to_bits() == fixed.to_bits();
+    if has_costs {
         region_begin(regions::TRANSFER);
-        costs.prepare::<V::Cell>(sigma_of(0), cfg.rand_density, &map);
+        let task = BuildTask {
+            map: map_addr,
+            geometry: shape.geometry,
+            r_max: shape.r_max,
+            table: table_at,
+            spec: TableSpec::new(fixed, cfg.rand_density, &map),
+            costs: cost_at,
+            cores: shape.cores,
+        };
+        team::start(build_entry::<V>, addr_of!(task) as u32);
+        team::join();
         region_end(regions::TRANSFER);
     }
 
@@ -263,16 +217,18 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
             unsafe { from_raw_parts_mut(copy as *mut GridBeam, nb) }.copy_from_slice(out);
         }
         let sigma = sigma_of(s);
-        let cost_at = costs.current::<V::Cell>(sigma, cfg.rand_density, &map);
-        let cost_map = if cost_at == 0 {
-            None
+        let robust = if !shape.robust {
+            Robust::Off
         } else {
-            let n = CostMap::storage_len(map.geometry());
-            // SAFETY: the plan sized the cost map w h + 1 bytes at `cost_at`; it stays built
-            // and unwritten until the next update's fork (`CostMaps`).
-            let cells = unsafe { from_raw_parts(cost_at as *const u8, n) };
             let spec = TableSpec::new(sigma, cfg.rand_density, &map);
-            CostMap::of(&map, cells, &spec).ok()
+            let n = CostMap::storage_len(map.geometry());
+            // SAFETY: the plan sized the cost map w h + 1 bytes at `cost_at`; the build wrote
+            // it before the first update and nothing writes it after.
+            let cells = unsafe { from_raw_parts(cost_at as *const u8, n) };
+            match CostMap::of(&map, cells, &spec) {
+                Ok(c) if has_costs && sigma.to_bits() == fixed.to_bits() => Robust::Costs(c),
+                _ => Robust::Table { at: table_at, spec },
+            }
         };
         let task = StepTask {
             n: shape.particles,
@@ -290,7 +246,7 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
             geometry: shape.geometry,
             r_max: shape.r_max,
             model: ObservationModel::new(sigma, &map),
-            cost_map,
+            robust,
             beams: grid,
             beam_stride: layout.beam_stride,
             n_beams: input.beams,
@@ -305,14 +261,11 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
             results: addr_of_mut!(results) as u32,
         };
         team::start(step_entry::<V>, addr_of!(task) as u32);
-        if s + 1 < shape.steps {
-            costs.prepare::<V::Cell>(sigma_of(s + 1), cfg.rand_density, &map);
-        }
         team::join();
         // SAFETY: worker 0 wrote the results before the join.
         let r = unsafe { addr_of!(results).read_volatile() };
         averages = r.averages;
-        let out = StepOut::new(r.pose, r.plan.total, r.plan.degenerate);
+        let out = StepOut::new(r.pose, r.plan.total, r.plan.degenerate, r.p_inject);
         let out_at = l2 + layout.steps_out.offset + s * StepOut::BYTES as u32;
         // SAFETY: the plan sized `steps_out` for every update.
         unsafe { (out_at as *mut StepOut).write(out) };

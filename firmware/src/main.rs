@@ -6,6 +6,7 @@
 //! | [`controller`] | core 8: configuration, memory plan, placement, one fork per update |
 //! | [`team`] | fork/join through the event unit's dispatch FIFO and hardware barriers |
 //! | [`step`] | one update on the workers: motion, observation, resampling, pose |
+//! | [`likelihood`] | the robust model's table and cost map, built by the workers |
 //! | [`stream`] | particles in L2 through double-buffered L1 chunks (DMA) |
 //! | [`chunks`] | the streamed set's transfers, chunk cuts, double-buffered loads and stores |
 //! | [`dma`] | DMA transfers and waits |
@@ -27,6 +28,7 @@ mod controller;
 mod dma;
 mod hw;
 mod image;
+mod likelihood;
 mod step;
 mod stream;
 mod team;

@@ -5,7 +5,7 @@
 //! | region | phase | who |
 //! |---|---|---|
 //! | 2 motion | `motion::predict` on the worker's particles (`core_particles`) | every worker |
-//! | 1 observation | `robust::weigh_with` (Eq. 1, or the robust model's cost map the controller built) on the same particles | every worker |
+//! | 1 observation | Eq. 1, or the robust model: its cost map (fixed sigma), or in an annealed update the table of its sigma (`likelihood`: each worker fills a share, a barrier), on the same particles | every worker |
 //! | 3 resampling | `resampling::block_sums` of the worker's blocks (`core_blocks`) | every worker |
 //! | | `Plan::new`: exclusive prefix, total, offset | worker 0 |
 //! | | `draw_by_destination` on `core_share`, or `draw_by_source` on the worker's blocks, into the back set | every worker |
@@ -51,11 +51,12 @@ use kernels::pose::{self, PoseSums};
 use kernels::recovery::{self, Averages, Recovery};
 use kernels::resampling::{self, Plan};
 use kernels::rng::StepRng;
-use kernels::robust::{self, CostMap};
+use kernels::robust::{self, TableModel};
 use kernels::variant::VariantTypes;
 use mailbox::{regions, ParticleLayout};
 
 use crate::hw::{region_begin, region_end};
+use crate::likelihood::{self, Robust};
 use crate::stream;
 use crate::team::team_barrier;
 
@@ -91,10 +92,10 @@ pub struct StepTask {
     pub r_max: f32,
     /// Observation model constants (Eq. 1).
     pub model: ObservationModel,
-    /// The robust model's cost map (built by the controller before the fork, in the arena of
-    /// the map; the workers read it through this task, so its view is not copied onto their
-    /// small stacks); None = Eq. 1.
-    pub cost_map: Option<CostMap<'static>>,
+    /// The robust model of this update ([`Robust`]: Eq. 1, the fixed sigma's cost map in the
+    /// arena of the map, or the table of an annealed update; the workers read it through this
+    /// task, so no view is copied onto their small stacks).
+    pub robust: Robust,
     /// Address of this update's beams in grid units (worker k's copy at `k beam_stride`).
     pub beams: u32,
     /// Bytes between the workers' copies of the beams.
@@ -250,8 +251,10 @@ impl<E: Real> SetLayout<E> for AosLayout {
 /// The observation phase of the worker's particles `mine` (out of line, like [`inject`]: the
 /// two models' loops keep their frame off the stack of the other phases).
 #[inline(never)]
+#[allow(clippy::too_many_arguments)]
 fn observe<E: Real, C: DistanceCell, L: SetLayout<E>>(
     t: &StepTask,
+    k: usize,
     front: &SetPtr<E>,
     mine: Range<usize>,
     bufs: [u32; 2],
@@ -261,8 +264,8 @@ fn observe<E: Real, C: DistanceCell, L: SetLayout<E>>(
 ) {
     // Each model's kernel called directly, the cost map read through the task (worker 0's
     // stack is near its limit: no `Likelihood` or cost-map view copied into this frame).
-    match &t.cost_map {
-        None => {
+    match &t.robust {
+        Robust::Off => {
             let m = &t.model;
             if t.streamed {
                 let weigh = |w: &mut L::Write<'_>| observation::weigh(w, map, beams, m);
@@ -273,7 +276,7 @@ fn observe<E: Real, C: DistanceCell, L: SetLayout<E>>(
                 observation::weigh(&mut w, map, beams, m);
             }
         }
-        Some(costs) => {
+        Robust::Costs(costs) => {
             if t.streamed {
                 let weigh = |w: &mut L::Write<'_>| robust::weigh(w, costs, beams);
                 stream::observe::<E, L>(t, front, mine, bufs, resident, weigh);
@@ -281,6 +284,20 @@ fn observe<E: Real, C: DistanceCell, L: SetLayout<E>>(
                 // SAFETY: as above.
                 let mut w = unsafe { L::window(front, mine) };
                 robust::weigh(&mut w, costs, beams);
+            }
+        }
+        Robust::Table { at, spec } => {
+            likelihood::fill_table_share::<C>(spec, *at, k, t.cores);
+            // SAFETY: the table is whole after the barrier, and read-only until the next fork.
+            let table = unsafe { from_raw_parts(*at as *const u8, C::TABLE_LEN) };
+            let m = TableModel::new(table, spec);
+            if t.streamed {
+                let weigh = |w: &mut L::Write<'_>| robust::weigh_table(w, map, beams, &m);
+                stream::observe::<E, L>(t, front, mine, bufs, resident, weigh);
+            } else {
+                // SAFETY: as above.
+                let mut w = unsafe { L::window(front, mine) };
+                robust::weigh_table(&mut w, map, beams, &m);
             }
         }
     }
@@ -348,7 +365,7 @@ fn run<E: Real, C: DistanceCell, L: SetLayout<E>>(t: &StepTask, k: usize) {
     region_end(regions::MOTION);
 
     region_begin(regions::OBSERVATION);
-    observe::<E, C, L>(t, &front, mine.clone(), bufs, resident, &map, beams);
+    observe::<E, C, L>(t, k, &front, mine.clone(), bufs, resident, &map, beams);
     team_barrier(t.cores);
     region_end(regions::OBSERVATION);
 

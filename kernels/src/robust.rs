@@ -72,8 +72,9 @@
 //!
 //! Memory: the table is `C::TABLE_LEN` bytes (256 u8 map, 1,025 f32 map), the cost map one byte
 //! per storage cell, w h + 1 ([`CostMap::storage_len`]): a quarter of the f32 map, as much as
-//! the u8 map. The firmware keeps one table (the controller's scratch) and two cost maps (this
-//! update's and the next's, `mailbox::plan`).
+//! the u8 map. The firmware keeps one table and one cost map, that of the fixed sigma (the
+//! updates after the annealing); an annealed update weighs through its table (`weigh_table`,
+//! the same bits), which the workers fill in a share each (`mailbox::plan`).
 
 use crate::map::{grid_coords, grid_index, DistanceCell, DistanceMap, GridGeometry, MapError};
 

@@ -39,7 +39,7 @@ pub const SYMBOL: &str = "MCLSIM_MAILBOX";
 pub const MAGIC: u32 = u32::from_le_bytes(*b"MCLM");
 /// Version of this interface; the host writes the version it speaks into
 /// [`Config::host_version`].
-pub const VERSION: u32 = 4;
+pub const VERSION: u32 = 5;
 
 /// A 32-bit word of a record: `u32` or `f32` (by its bits).
 pub trait Word: Copy {

@@ -12,8 +12,8 @@
 //! | distance map | (w h + 1) cell bytes | always (the L1 placement copies it in) |
 //! | `steps_in` | 16 per update | always |
 //! | `beams` | 8 `max_beams` per update | always |
-//! | `steps_out` | 20 per update | always |
-//! | cost maps | 2 (w h + 1) bytes: this update's and the next's | robust observation model, map in L2 |
+//! | `steps_out` | 24 per update | always |
+//! | cost map | w h + 1 bytes: the cost map of the fixed sigma | robust observation model, map in L2 |
 //!
 //! L1 arena (working buffers of the firmware):
 //!
@@ -26,14 +26,16 @@
 //! | block weight sums / prefix | 4 (blocks + 1) | always |
 //! | block pose sums | 20 blocks | always |
 //! | grid beams | one copy per worker, `beam_stride` apart | always |
-//! | likelihood table | 256 (u8 map) or 1,025 (f32 map) bytes: the controller's scratch | robust observation model |
-//! | cost maps | 2 (w h + 1) bytes: this update's and the next's | robust observation model, map in L1 |
+//! | likelihood table | 256 (u8 map) or 1,025 (f32 map) bytes | robust observation model |
+//! | cost map | w h + 1 bytes: the cost map of the fixed sigma | robust observation model, map in L1 |
 //!
-//! The robust model's cost maps (`kernels::robust::CostMap`, one byte per distance-map storage
-//! cell) go in the arena of the map: the workers read them instead of the map, one byte per
+//! The robust model's cost map (`kernels::robust::CostMap`, one byte per distance-map storage
+//! cell) goes in the arena of the map: the workers read it instead of the map, one byte per
 //! beam, so their loads cost what the map's would (the Gaussian model's), and an L1 too small
-//! for the map and its cost maps places both in L2 (`mclsim memory`, `profile::measure`). The
-//! table only feeds the controller's fill of the cost maps and stays in L1.
+//! for the map and its cost map places both in L2 (`mclsim memory`, `profile::measure`). The
+//! workers build it once, through the table, for the sigma of the updates after the annealing
+//! (the configuration's sigma_obs); an annealed update (its own sigma) fills the table and
+//! weighs through it, so the table stays in L1.
 //!
 //! Structure of arrays: `stride` = N x (4 or 2 bytes) rounded up to 4 (bytes from one array
 //! to the next), `set_bytes` = 4 `stride`. Array of structures: `stride` = the record, 4 x (4 or
@@ -310,8 +312,8 @@ pub struct Layout {
     pub beams: Span,
     /// L2: one [`StepOut`] per update.
     pub steps_out: Span,
-    /// L2: the robust model's two cost maps (robust model, map in L2).
-    pub l2_cost_maps: [Span; 2],
+    /// L2: the robust model's cost map (robust model, map in L2).
+    pub l2_cost_map: Span,
     /// Bytes of the L2 arena used.
     pub l2_total: u32,
     /// L1: particle sets A and B (particles in L1).
@@ -332,10 +334,10 @@ pub struct Layout {
     pub grid_beams: Span,
     /// Bytes from one worker's copy of the beams to the next.
     pub beam_stride: u32,
-    /// L1: the robust model's likelihood table, the controller's scratch (robust model only).
+    /// L1: the robust model's likelihood table (robust model only).
     pub table: Span,
-    /// L1: the robust model's two cost maps (robust model, map in L1).
-    pub l1_cost_maps: [Span; 2],
+    /// L1: the robust model's cost map (robust model, map in L1).
+    pub l1_cost_map: Span,
     /// Bytes of the L1 arena used.
     pub l1_total: u32,
 }
@@ -390,7 +392,7 @@ pub fn plan(shape: &Shape, cap: &Capacity) -> Result<Layout, PlanError> {
         MapPlacement::L1 => (costs, 0),
         MapPlacement::L2 => (0, costs),
     };
-    let l2_costs = [l2.take(costs_l2), l2.take(costs_l2)];
+    let l2_cost_map = l2.take(costs_l2);
     let no_fit = |memory, needed: u64, available: u32| PlanError::NoFit {
         memory,
         needed: needed.min(u32::MAX as u64) as u32,
@@ -424,7 +426,7 @@ pub fn plan(shape: &Shape, cap: &Capacity) -> Result<Layout, PlanError> {
         Variant::Fp32Qm | Variant::Fp16Qm => <u8 as TableCell>::TABLE_LEN,
     };
     let table = l1.take(if shape.robust { table_len as u64 } else { 0 });
-    let l1_costs = [l1.take(costs_l1), l1.take(costs_l1)];
+    let l1_cost_map = l1.take(costs_l1);
     if l1.0 > cap.l1 as u64 {
         return Err(no_fit(Memory::L1, l1.0, cap.l1));
     }
@@ -436,7 +438,7 @@ pub fn plan(shape: &Shape, cap: &Capacity) -> Result<Layout, PlanError> {
         steps_in: span(steps_in),
         beams: span(beams),
         steps_out: span(steps_out),
-        l2_cost_maps: l2_costs.map(span),
+        l2_cost_map: span(l2_cost_map),
         l2_total: l2.0 as u32,
         l1_particles: [span(l1a), span(l1b)],
         l1_map: span(l1_map),
@@ -448,7 +450,7 @@ pub fn plan(shape: &Shape, cap: &Capacity) -> Result<Layout, PlanError> {
         grid_beams: span(grid_beams),
         beam_stride: beam_stride as u32,
         table: span(table),
-        l1_cost_maps: l1_costs.map(span),
+        l1_cost_map: span(l1_cost_map),
         l1_total: l1.0 as u32,
     })
 }
@@ -493,7 +495,7 @@ mod tests {
     }
 
     #[test]
-    fn the_robust_model_adds_its_table_and_cost_maps() {
+    fn the_robust_model_adds_its_table_and_cost_map() {
         let mut c = config(
             256,
             Variant::Fp32Qm,
@@ -512,34 +514,23 @@ mod tests {
         assert_eq!(robust.table.len, 256);
         assert_eq!(robust.table.offset, plain.l1_total.div_ceil(8) * 8);
         assert_eq!(robust.grid_beams, plain.grid_beams);
-        // Map in L2: the cost maps (100 x 50 + 1 bytes each) after the outputs in L2.
-        assert!(robust.l1_cost_maps.iter().all(|c| c.len == 0));
-        assert_eq!(robust.l2_cost_maps[0].len, 5001);
-        assert_eq!(
-            robust.l2_cost_maps[0].offset,
-            plain.l2_total.div_ceil(8) * 8
-        );
-        assert_eq!(
-            robust.l2_cost_maps[1].offset,
-            (plain.l2_total.div_ceil(8) * 8 + 5001).div_ceil(8) * 8
-        );
-        assert_eq!(robust.l2_total, robust.l2_cost_maps[1].offset + 5001);
+        // Map in L2: the cost map (100 x 50 + 1 bytes) after the outputs in L2.
+        assert_eq!(robust.l1_cost_map.len, 0);
+        assert_eq!(robust.l2_cost_map.len, 5001);
+        assert_eq!(robust.l2_cost_map.offset, plain.l2_total.div_ceil(8) * 8);
+        assert_eq!(robust.l2_total, robust.l2_cost_map.offset + 5001);
         assert_eq!(robust.l1_total, robust.table.offset + 256);
-        // Map in L1: the cost maps after the table in L1.
+        // Map in L1: the cost map after the table in L1.
         c.map_placement = MapPlacement::L1.code();
         let l1 = plan(&Shape::from_config(&c).unwrap(), &CAP).unwrap();
-        assert!(l1.l2_cost_maps.iter().all(|c| c.len == 0));
-        assert_eq!(l1.l1_cost_maps[0].offset, l1.table.offset + 256);
-        assert_eq!(
-            l1.l1_cost_maps[1].offset,
-            (l1.table.offset + 256 + 5001).div_ceil(8) * 8
-        );
-        assert_eq!(l1.l1_total, l1.l1_cost_maps[1].offset + 5001);
+        assert_eq!(l1.l2_cost_map.len, 0);
+        assert_eq!(l1.l1_cost_map.offset, l1.table.offset + 256);
+        assert_eq!(l1.l1_total, l1.l1_cost_map.offset + 5001);
         c.map_placement = MapPlacement::L2.code();
         c.variant = variant_code(Variant::Fp32);
         let f32map = plan(&Shape::from_config(&c).unwrap(), &CAP).unwrap();
         assert_eq!(f32map.table.len, 1025);
-        assert_eq!(f32map.l2_cost_maps[1].len, 5001);
+        assert_eq!(f32map.l2_cost_map.len, 5001);
         c.obs_model = 2;
         assert!(Shape::from_config(&c).is_err());
         c.obs_model = 0;
@@ -573,7 +564,7 @@ mod tests {
         assert_eq!(l.l2_particles[1].len, 0);
         assert_eq!(l.prefix.len, 4 * 64);
         assert_eq!(l.pose_sums.len, 20 * 63);
-        assert_eq!(l.steps_out.len, 200);
+        assert_eq!(l.steps_out.len, 240);
         assert_eq!(l.beam_stride, 136);
         assert_eq!(l.l1_total, l.grid_beams.offset + 8 * 136);
         let aos = Config { layout: 1, ..c };

@@ -5,7 +5,7 @@
 //! - `beams`: `max_beams` [`BeamIn`] slots per update (8 bytes each), update s at
 //!   `s * max_beams`: beam end points in the drone frame, metres; the first `StepIn::beams`
 //!   slots are used;
-//! - `steps_out`: one [`StepOut`] per update (20 bytes), written by the firmware.
+//! - `steps_out`: one [`StepOut`] per update (24 bytes), written by the firmware.
 //!
 //! The particle sets are structure-of-arrays: x, y, yaw and w, each an array of N values of the
 //! variant's storage type (f32, or f16 bits for fp16qm), one after the other at
@@ -56,6 +56,9 @@ word_record! {
         pub flags: u32,
         /// Total weight before resampling.
         pub total_weight: f32,
+        /// The recovery's injection probability of this update (0: none injected; recovery
+        /// off: always 0).
+        pub p_inject: f32,
     }
 }
 
@@ -100,7 +103,7 @@ impl StepOut {
     pub const DEGENERATE: u32 = 2;
 
     /// The record of an update's results.
-    pub fn new(pose: Option<Pose>, total_weight: f32, degenerate: bool) -> Self {
+    pub fn new(pose: Option<Pose>, total_weight: f32, degenerate: bool, p_inject: f32) -> Self {
         let p = pose.unwrap_or_default();
         StepOut {
             x: p.x,
@@ -109,6 +112,7 @@ impl StepOut {
             flags: if pose.is_some() { Self::POSE_VALID } else { 0 }
                 | if degenerate { Self::DEGENERATE } else { 0 },
             total_weight,
+            p_inject,
         }
     }
     /// The pose estimate, if valid.

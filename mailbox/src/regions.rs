@@ -8,7 +8,7 @@
 //! | 3 | [`RESAMPLING`] | every worker | block weight sums, plan (worker 0), draw, with their barriers |
 //! | 4 | [`POSE`] | every worker | block pose sums, combine (worker 0), with their barriers |
 //! | 5 | [`STEP`] | controller | one whole update: set-up, fork, the four steps, join, outputs |
-//! | 6 | [`TRANSFER`] | controller | copies into L1 before the first update and out after the last |
+//! | 6 | [`TRANSFER`] | controller | copies into L1 before the first update and out after the last; the robust model's cost-map build, forked to the workers before the first update |
 //!
 //! Each worker region ends after the barrier that closes its step, so on every worker it spans
 //! the step's wall time; the counters tell computing from waiting (`sleep`). With streamed
@@ -25,7 +25,7 @@ pub const RESAMPLING: u32 = 3;
 pub const POSE: u32 = 4;
 /// One whole update (controller).
 pub const STEP: u32 = 5;
-/// Copies between L2 and L1 outside the updates (controller).
+/// Copies between L2 and L1 outside the updates, and the cost-map build (controller).
 pub const TRANSFER: u32 = 6;
 /// The four MCL steps, in the order of the paper's Table I.
 pub const MCL_STEPS: [(u32, &str); 4] = [

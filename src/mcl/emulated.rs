@@ -268,6 +268,7 @@ fn read_steps(
                 pose: r.pose(),
                 total_weight: r.total_weight,
                 degenerate: r.degenerate(),
+                p_inject: r.p_inject,
             }
         })
         .collect())

@@ -242,4 +242,6 @@ pub struct StepOutput {
     pub total_weight: f32,
     /// The resampling plan was degenerate (identity copy).
     pub degenerate: bool,
+    /// The recovery's injection probability (0: none injected; recovery off: always 0).
+    pub p_inject: f32,
 }

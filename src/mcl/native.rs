@@ -135,6 +135,7 @@ fn steps<V: VariantTypes, B: DoubleBuffer>(
             pose: r.pose,
             total_weight: r.plan.total,
             degenerate: r.plan.degenerate,
+            p_inject: r.p_inject,
         });
     }
     let front = bufs.front();
