@@ -15,7 +15,9 @@
 //!
 //! An entry may name its instruction set, `"isa": "gap9"` (default `corev`): a `profile` entry
 //! then measures the firmware built for it, as `mclsim profile --isa` does, an `elf` entry
-//! decodes its program in it, as `mclsim run --isa` does.
+//! decodes its program in it, as `mclsim run --isa` does. A `profile` entry may name its
+//! observation model, `"obs_model": "robust"` (default `gaussian`), as `mclsim profile
+//! --obs-model` does.
 //!
 //! ```text
 //! ```
@@ -93,6 +95,9 @@ struct ProfileEntry {
     /// The firmware build and instruction set (`corev` when absent, as `mclsim profile --isa`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     isa: Option<String>,
+    /// The observation model (`gaussian` when absent, as `mclsim profile --obs-model`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    obs_model: Option<String>,
     cycles: BTreeMap<String, f64>,
 }
 
@@ -191,7 +196,10 @@ fn case_of(i: usize, e: &ProfileEntry) -> Result<Case> {
         layout: one("layout", i, &e.layout, values::layouts)?.0,
         steps: e.steps,
         beams: 2 * beams,
-        obs_model: kernels::params::ObsModel::Gaussian,
+        obs_model: match &e.obs_model {
+            None => kernels::params::ObsModel::Gaussian,
+            Some(m) => one("obs_model", i, m, values::obs_models)?.0,
+        },
     })
 }
 
@@ -302,8 +310,13 @@ pub fn main(a: Args) -> Result<i32> {
     let mut rows = vec![];
     let label_profile = |e: &ProfileEntry| {
         let isa = e.isa.as_ref().map(|i| format!(" {i}")).unwrap_or_default();
+        let obs = e
+            .obs_model
+            .as_ref()
+            .map(|m| format!(" {m}"))
+            .unwrap_or_default();
         format!(
-            "profile {} {} {}c {} {} {}b/s {}u{isa}",
+            "profile {} {} {}c {} {} {}b/s {}u{isa}{obs}",
             e.particles, e.variant, e.cores, e.placement, e.layout, e.beams_per_sensor, e.steps
         )
     };
