@@ -86,6 +86,15 @@ fn check(cfg: &RunConfig, inp: &Inputs) -> Vec<[u32; 4]> {
         cfg.anneal
     );
     let emu = run_emulated(cfg, inp).unwrap_or_else(|e| panic!("{what}: {e}"));
+    // Every core's stack is 1 KiB (`mailbox::STACK_BYTES`) with no guard, so the deepest use
+    // must keep a margin: 928 bytes leaves 96. Measured: 900 on fp16qm's workers in the annealed
+    // (table) updates (904 in the gap9 build), 896 with the cost map streamed, 892 with Eq. 1
+    // streamed.
+    assert!(
+        emu.stack_used.iter().all(|&s| s <= 928),
+        "{what}: stack use near the 1 KiB limit: {:?}",
+        emu.stack_used
+    );
     let one = RunConfig {
         cores: 1,
         draw: match cfg.draw {

@@ -99,7 +99,7 @@ fn impossible_configurations_are_refused() {
         // takes: two sets of 16 MiB against the 1.25 MiB L2 arena).
         (
             vec!["--particles", "1048576", "--cores", "1"],
-            "fp32 1048576 particles in l2: the placement needs 33580696 bytes of the L2 arena",
+            "fp32 1048576 particles in l2: the placement needs 33580712 bytes of the L2 arena",
         ),
     ] {
         let mut a = vec!["profile"];

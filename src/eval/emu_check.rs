@@ -1,9 +1,9 @@
 //! `mclsim localize --engine emu`: the same localization run on the emulated GAP9 cluster (the
 //! MCL firmware on 8 workers), checked bit for bit against the native run that `localize`
-//! reports: every update's pose, and the final particles against the host kernels. Values
-//! compare by their bits, except that any NaN equals any NaN: the RISC-V cluster returns the
-//! canonical NaN (0x7fc00000) where the host's x86 FPU returns its default NaN (0xffc00000),
-//! so their bits differ for the same computation.
+//! reports: every update's pose, total weight and recovery injection probability, and the final
+//! particles against the host kernels. Values compare by their bits, except that any NaN equals
+//! any NaN: the RISC-V cluster returns the canonical NaN (0x7fc00000) where the host's x86 FPU
+//! returns its default NaN (0xffc00000), so their bits differ for the same computation.
 
 use super::runner::{initial_particles, run, updates, RunConfig, World};
 use crate::mcl::{run_emulated, run_native, Inputs, MapInput, RunConfig as McRun, StepData};
@@ -99,6 +99,16 @@ pub fn check(world: &World, seq: &Sequence, cfg: &RunConfig) -> Result<EmuCheck>
                 hex(&e.pose),
                 n.pose,
                 hex(&n.pose)
+            );
+        }
+        let scalars = |o: &crate::mcl::StepOutput| [o.total_weight, o.p_inject].map(same_bits);
+        if scalars(e) != scalars(n) {
+            bail!(
+                "update {k}: emulated total weight {} and p_inject {} differ from native {} and {}",
+                e.total_weight,
+                e.p_inject,
+                n.total_weight,
+                n.p_inject
             );
         }
     }
