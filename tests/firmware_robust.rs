@@ -14,7 +14,7 @@ use kernels::observation::Beam;
 use kernels::params::{Anneal, ObsModel, Recovery};
 use kernels::particles::Particle;
 use kernels::variant::Variant;
-use mailbox::{ParticleLayout, ParticlePlacement};
+use mailbox::{MapPlacement, ParticleLayout, ParticlePlacement};
 use mclsim::mcl::{run_emulated, run_native, Inputs, RunConfig};
 use mclsim::profile::{inputs, Case};
 
@@ -184,6 +184,32 @@ fn the_gap9_build_runs_the_robust_model_and_recovery_with_the_same_bits() {
             &inp,
         );
         assert_eq!(a, b, "{}: gap9 vs corev", variant.name());
+    }
+}
+
+/// With the map in L2 the cost map goes in L1 when it fits there, else in L2 (`mailbox::plan`):
+/// both placements give the host's bits, annealed and not.
+#[test]
+fn the_cost_map_in_l1_or_l2_with_the_map_in_l2_gives_the_same_bits() {
+    let cap = mclsim::mcl::capacity().unwrap();
+    let layout = |cfg: &RunConfig, n: u32| {
+        let m = cfg.mailbox_config_for(n, STEPS, 16, &mclsim::profile::geometry(), 1.5);
+        mailbox::plan::plan(&mailbox::plan::Shape::from_config(&m).unwrap(), &cap)
+    };
+    let base = RunConfig {
+        map_at: MapPlacement::L2,
+        anneal: SOME_ANNEALED,
+        ..config(Variant::Fp32, 8, ObsModel::ROBUST, FAST)
+    };
+    // The fewest particles (in L1) that leave no room for the cost map in L1.
+    let crowded = (128..=8192)
+        .step_by(16)
+        .find(|&n| layout(&base, n).is_ok_and(|l| l.l2_cost_map.len > 0))
+        .unwrap();
+    let roomy = layout(&base, 256).unwrap();
+    assert!(roomy.l1_cost_map.len > 0 && roomy.l2_cost_map.len == 0);
+    for n in [256, crowded] {
+        check(&base, &scenario(Variant::Fp32, n));
     }
 }
 

@@ -171,9 +171,10 @@ fn drive<V: VariantTypes>(cfg: &Config, shape: &Shape, layout: &Layout) -> Resul
     let sigma_of = |s: u32| anneal.sigma(cfg.sigma_obs, cfg.first_step.wrapping_add(s));
     let fixed = cfg.sigma_obs;
     let table_at = l1 + layout.table.offset;
-    let cost_at = match shape.map_at {
-        MapPlacement::L1 => l1 + layout.l1_cost_map.offset,
-        MapPlacement::L2 => l2 + layout.l2_cost_map.offset,
+    let cost_at = if layout.l1_cost_map.len > 0 {
+        l1 + layout.l1_cost_map.offset
+    } else {
+        l2 + layout.l2_cost_map.offset
     };
     let has_costs =
         shape.robust && shape.steps > 0 && sigma_of(shape.steps - 1).to_bits() == fixed.to_bits();

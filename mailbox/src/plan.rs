@@ -13,7 +13,7 @@
 //! | `steps_in` | 16 per update | always |
 //! | `beams` | 8 `max_beams` per update | always |
 //! | `steps_out` | 24 per update | always |
-//! | cost map | w h + 1 bytes: the cost map of the fixed sigma | robust observation model, map in L2 |
+//! | cost map | w h + 1 bytes: the cost map of the fixed sigma | robust observation model, map in L2 and no room for it in L1 |
 //!
 //! L1 arena (working buffers of the firmware):
 //!
@@ -27,15 +27,16 @@
 //! | block pose sums | 20 blocks | always |
 //! | grid beams | one copy per worker, `beam_stride` apart | always |
 //! | likelihood table | 256 (u8 map) or 1,025 (f32 map) bytes | robust observation model |
-//! | cost map | w h + 1 bytes: the cost map of the fixed sigma | robust observation model, map in L1 |
+//! | cost map | w h + 1 bytes: the cost map of the fixed sigma | robust observation model, map in L1, or in L2 with room for it here |
 //!
 //! The robust model's cost map (`kernels::robust::CostMap`, one byte per distance-map storage
-//! cell) goes in the arena of the map: the workers read it instead of the map, one byte per
-//! beam, so their loads cost what the map's would (the Gaussian model's), and an L1 too small
-//! for the map and its cost map places both in L2 (`mclsim memory`, `profile::measure`). The
-//! workers build it once, through the table, for the sigma of the updates after the annealing
-//! (the configuration's sigma_obs); an annealed update (its own sigma) fills the table and
-//! weighs through it, so the table stays in L1.
+//! cell) is the last buffer of its arena. The workers read it instead of the map, one byte per
+//! beam, so it goes in L1 whenever it fits there: with the map in L1 (an L1 too small for the
+//! map and its cost map places the map in L2: `mclsim memory`, `profile::measure`), and with the
+//! map in L2 when the L1 arena has room for it after every other buffer (a quarter of an f32
+//! map's bytes), else in L2. The workers build it once, through the table, for the sigma of the
+//! updates after the annealing (the configuration's sigma_obs); an annealed update (its own
+//! sigma) fills the table and weighs through it, reading the map, so the table stays in L1.
 //!
 //! Structure of arrays: `stride` = N x (4 or 2 bytes) rounded up to 4 (bytes from one array
 //! to the next), `set_bytes` = 4 `stride`. Array of structures: `stride` = the record, 4 x (4 or
@@ -388,19 +389,11 @@ pub fn plan(shape: &Shape, cap: &Capacity) -> Result<Layout, PlanError> {
     } else {
         0
     };
-    let (costs_l1, costs_l2) = match shape.map_at {
-        MapPlacement::L1 => (costs, 0),
-        MapPlacement::L2 => (0, costs),
-    };
-    let l2_cost_map = l2.take(costs_l2);
     let no_fit = |memory, needed: u64, available: u32| PlanError::NoFit {
         memory,
         needed: needed.min(u32::MAX as u64) as u32,
         available,
     };
-    if l2.0 > cap.l2 as u64 {
-        return Err(no_fit(Memory::L2, l2.0, cap.l2));
-    }
 
     let mut l1 = Bump(0);
     let l1a = l1.take(if in_l1 { set } else { 0 });
@@ -426,6 +419,17 @@ pub fn plan(shape: &Shape, cap: &Capacity) -> Result<Layout, PlanError> {
         Variant::Fp32Qm | Variant::Fp16Qm => <u8 as TableCell>::TABLE_LEN,
     };
     let table = l1.take(if shape.robust { table_len as u64 } else { 0 });
+    // The cost map, the last buffer of both arenas: in L1 with the map, and with the map in L2
+    // in L1 too if it fits there (the workers read it instead of the map), else in L2.
+    let costs_in_l1 = match shape.map_at {
+        MapPlacement::L1 => true,
+        MapPlacement::L2 => l1.0.div_ceil(8) * 8 + costs <= cap.l1 as u64,
+    };
+    let (costs_l1, costs_l2) = if costs_in_l1 { (costs, 0) } else { (0, costs) };
+    let l2_cost_map = l2.take(costs_l2);
+    if l2.0 > cap.l2 as u64 {
+        return Err(no_fit(Memory::L2, l2.0, cap.l2));
+    }
     let l1_cost_map = l1.take(costs_l1);
     if l1.0 > cap.l1 as u64 {
         return Err(no_fit(Memory::L1, l1.0, cap.l1));
@@ -514,12 +518,34 @@ mod tests {
         assert_eq!(robust.table.len, 256);
         assert_eq!(robust.table.offset, plain.l1_total.div_ceil(8) * 8);
         assert_eq!(robust.grid_beams, plain.grid_beams);
-        // Map in L2: the cost map (100 x 50 + 1 bytes) after the outputs in L2.
-        assert_eq!(robust.l1_cost_map.len, 0);
-        assert_eq!(robust.l2_cost_map.len, 5001);
-        assert_eq!(robust.l2_cost_map.offset, plain.l2_total.div_ceil(8) * 8);
-        assert_eq!(robust.l2_total, robust.l2_cost_map.offset + 5001);
-        assert_eq!(robust.l1_total, robust.table.offset + 256);
+        // Map in L2, room in L1: the cost map (100 x 50 + 1 bytes) after the table in L1.
+        assert_eq!(robust.l2_cost_map.len, 0);
+        assert_eq!(robust.l2_total, plain.l2_total);
+        assert_eq!(robust.l1_cost_map.offset, robust.table.offset + 256);
+        assert_eq!(robust.l1_total, robust.l1_cost_map.offset + 5001);
+        // No room in L1 (one byte short): after the outputs in L2.
+        let tight = Capacity {
+            l1: robust.l1_total - 1,
+            ..CAP
+        };
+        let l2 = plan(&Shape::from_config(&c).unwrap(), &tight).unwrap();
+        assert_eq!(l2.l1_cost_map.len, 0);
+        assert_eq!(l2.l1_total, robust.table.offset + 256);
+        assert_eq!(l2.l2_cost_map.len, 5001);
+        assert_eq!(l2.l2_cost_map.offset, plain.l2_total.div_ceil(8) * 8);
+        assert_eq!(l2.l2_total, l2.l2_cost_map.offset + 5001);
+        // An L2 too small for it then refuses the configuration.
+        let small = Capacity {
+            l2: l2.l2_total - 1,
+            ..tight
+        };
+        assert!(matches!(
+            plan(&Shape::from_config(&c).unwrap(), &small),
+            Err(PlanError::NoFit {
+                memory: Memory::L2,
+                ..
+            })
+        ));
         // Map in L1: the cost map after the table in L1.
         c.map_placement = MapPlacement::L1.code();
         let l1 = plan(&Shape::from_config(&c).unwrap(), &CAP).unwrap();
@@ -530,7 +556,7 @@ mod tests {
         c.variant = variant_code(Variant::Fp32);
         let f32map = plan(&Shape::from_config(&c).unwrap(), &CAP).unwrap();
         assert_eq!(f32map.table.len, 1025);
-        assert_eq!(f32map.l2_cost_map.len, 5001);
+        assert_eq!(f32map.l1_cost_map.len, 5001);
         c.obs_model = 2;
         assert!(Shape::from_config(&c).is_err());
         c.obs_model = 0;
