@@ -209,3 +209,46 @@ fn the_planner_table_and_plot() {
         &text[..200]
     );
 }
+
+#[test]
+fn the_robust_model_adds_its_table_and_cost_map_where_they_fit() {
+    let rows = |particles: &str| {
+        let (code, rows) = check(&[
+            "--particles",
+            particles,
+            "--variant",
+            "fp32",
+            "--placement",
+            "l1",
+            "--obs-model",
+            "gaussian,robust",
+        ]);
+        assert_eq!(code, 0);
+        assert_eq!(rows.len(), 2);
+        assert_eq!(
+            (&rows[0]["obs_model"], &rows[1]["obs_model"]),
+            (&"gaussian".into(), &"robust".into())
+        );
+        rows
+    };
+    let used = |r: &Value, k: &str| r[k].as_u64().unwrap();
+    // 1,024 particles: the map in L1 with its cost map, after the f32 table (1,025 bytes) and
+    // 80 x 80 + 1 cost bytes, each buffer on an 8-byte boundary.
+    let r = rows("1024");
+    assert_eq!((&r[0]["map"], &r[1]["map"]), (&"L1".into(), &"L1".into()));
+    let grown = used(&r[1], "l1_used") - used(&r[0], "l1_used");
+    assert!((1025 + 6401..1025 + 6401 + 16).contains(&grown), "{grown}");
+    assert_eq!(used(&r[1], "l2_used"), used(&r[0], "l2_used"));
+    // 3,200 particles: the map in L2 (no room in L1), its cost map still in L1.
+    let r = rows("3200");
+    assert_eq!((&r[0]["map"], &r[1]["map"]), (&"L2".into(), &"L2".into()));
+    let grown = used(&r[1], "l1_used") - used(&r[0], "l1_used");
+    assert!((1025 + 6401..1025 + 6401 + 16).contains(&grown), "{grown}");
+    assert_eq!(used(&r[1], "l2_used"), used(&r[0], "l2_used"));
+    // 3,400 particles: the table fits L1, the cost map no longer: it goes beside the map in L2.
+    let r = rows("3400");
+    let grown = used(&r[1], "l2_used") - used(&r[0], "l2_used");
+    assert!((6401..6401 + 8).contains(&grown), "{grown}");
+    let grown = used(&r[1], "l1_used") - used(&r[0], "l1_used");
+    assert!((1025..1025 + 16).contains(&grown), "{grown}");
+}

@@ -39,6 +39,11 @@ pub struct Args {
     #[arg(long, value_name = "L,...", default_value = "aos", value_parser = values::layouts,
           allow_hyphen_values = true)]
     layout: List<Named<ParticleLayout>>,
+    /// Observation models: a list of gaussian (Eq. 1) and robust (its likelihood table in L1
+    /// and its cost map of w h + 1 bytes, in L1 when it fits there, else beside the map in L2).
+    #[arg(long, value_name = "MODEL,...", default_value = "gaussian",
+          value_parser = values::obs_models, allow_hyphen_values = true)]
+    obs_model: List<Named<ObsModel>>,
     /// Worker core counts: a list, each 1 to 8 (each worker has its own beams and DMA buffers).
     #[arg(long, value_name = "N,...", default_value = "8", value_parser = values::workers,
           allow_hyphen_values = true)]
@@ -132,19 +137,20 @@ pub fn main(a: Args) -> Result<i32> {
             for &Named(layout) in a.layout.iter() {
                 for &cores in a.cores.iter() {
                     for &b in a.beams.iter() {
-                        queries.push(Query {
-                            variant,
-                            particles: 0,
-                            cores,
-                            placement,
-                            layout,
-                            steps: a.steps,
-                            max_beams: 2 * b,
-                            geometry,
-                            r_max,
-                            // Eq. 1's footprint (the robust model's: `memory::Query`).
-                            obs_model: ObsModel::Gaussian,
-                        });
+                        for &Named(obs_model) in a.obs_model.iter() {
+                            queries.push(Query {
+                                variant,
+                                particles: 0,
+                                cores,
+                                placement,
+                                layout,
+                                steps: a.steps,
+                                max_beams: 2 * b,
+                                geometry,
+                                r_max,
+                                obs_model,
+                            });
+                        }
                     }
                 }
             }
@@ -156,11 +162,19 @@ pub fn main(a: Args) -> Result<i32> {
     planner(&a, &queries, &cap)
 }
 
+/// ", robust" after a configuration's name for the robust model (Eq. 1, the default, unnamed).
+fn model_suffix(q: &Query) -> String {
+    match q.obs_model {
+        ObsModel::Gaussian => String::new(),
+        m => format!(", {}", m.name()),
+    }
+}
+
 /// The common keys of a row.
 fn keys(q: &Query) -> serde_json::Value {
     json!({"variant": q.variant.name(), "placement": mclsim::profile::placement_name(q.placement),
            "layout": q.layout.name(), "cores": q.cores, "beams_per_sensor": q.max_beams / 2,
-           "steps": q.steps})
+           "steps": q.steps, "obs_model": q.obs_model.name()})
 }
 
 fn check(a: &Args, queries: &[Query], cap: &Capacity, map_label: &str) -> Result<i32> {
@@ -175,12 +189,13 @@ fn check(a: &Args, queries: &[Query], cap: &Capacity, map_label: &str) -> Result
             row["l1_arena"] = json!(cap.l1);
             row["l2_arena"] = json!(cap.l2);
             let name = format!(
-                "{} {n} particles, {} cores, {}, {}, {} beams/sensor",
+                "{} {n} particles, {} cores, {}, {}, {} beams/sensor{}",
                 q.variant.name(),
                 q.cores,
                 mclsim::profile::placement_name(q.placement),
                 q.layout.name(),
-                q.max_beams / 2
+                q.max_beams / 2,
+                model_suffix(&q)
             );
             match fit(&q, cap) {
                 Ok(f) => {
@@ -258,10 +273,11 @@ fn planner(a: &Args, queries: &[Query], cap: &Capacity) -> Result<i32> {
         }
         series.push((
             format!(
-                "{} {} {}",
+                "{} {} {}{}",
                 q.variant.name(),
                 mclsim::profile::placement_name(q.placement),
-                q.layout.name()
+                q.layout.name(),
+                model_suffix(q)
             ),
             points,
         ));
@@ -286,11 +302,12 @@ fn planner(a: &Args, queries: &[Query], cap: &Capacity) -> Result<i32> {
         print!(
             "{:<28}",
             format!(
-                "{} {} {} {}c",
+                "{} {} {} {}c{}",
                 q.variant.name(),
                 mclsim::profile::placement_name(q.placement),
                 q.layout.name(),
-                q.cores
+                q.cores,
+                model_suffix(q)
             )
         );
         for r in chunk {
