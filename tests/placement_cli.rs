@@ -118,3 +118,42 @@ fn profile_auto_keeps_the_studys_winner() {
         assert_eq!(total["cycles"], w["cycles"]["total"], "{n}");
     }
 }
+
+#[test]
+fn the_robust_model_is_studied_with_its_cost_map() {
+    let rows = json(&[
+        "placement",
+        "--particles",
+        "4096",
+        "--cores",
+        "8",
+        "--steps",
+        "1",
+        "--obs-model",
+        "gaussian,robust",
+        "--json",
+    ]);
+    let of = |m: &str, p: &str| {
+        rows.iter()
+            .find(|r| r["obs_model"] == m && r["placement"] == p)
+            .unwrap_or_else(|| panic!("no {m} {p} row"))
+    };
+    // The same placements fit; the robust model's table and cost map (80 x 80 + 1 bytes) take
+    // L1 room beside the map.
+    for p in ["l2", "dma"] {
+        let (g, r) = (of("gaussian", p), of("robust", p));
+        assert_eq!(g["fits"], r["fits"], "{p}");
+        if g["fits"] == true {
+            let grown = r["l1_bytes"].as_u64().unwrap() - g["l1_bytes"].as_u64().unwrap();
+            assert!(
+                (1025 + 6401..1025 + 6401 + 16).contains(&grown),
+                "{p}: {grown}"
+            );
+            assert_ne!(
+                g["cycles"]["observation"], r["cycles"]["observation"],
+                "{p}"
+            );
+        }
+    }
+    assert_eq!(rows.iter().filter(|r| r["winner"] == true).count(), 2);
+}

@@ -46,3 +46,32 @@ fn table_ii_rows_from_the_emulated_cluster() {
         assert!(mhz < f("paper_min_realtime_mhz"), "{r}");
     }
 }
+
+#[test]
+fn one_row_per_observation_model() {
+    let out = mclsim(&[
+        "power",
+        "--particles",
+        "1024",
+        "--steps",
+        "1",
+        "--obs-model",
+        "gaussian,robust",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    let models: Vec<_> = rows
+        .iter()
+        .map(|r| r["obs_model"].as_str().unwrap())
+        .collect();
+    assert_eq!(models, ["gaussian", "robust"]);
+    // Two models, two computations: the robust one weighs with its cost map.
+    assert_ne!(rows[0]["cycles_per_update"], rows[1]["cycles_per_update"]);
+    let out = mclsim(&["power", "--obs-model", "gaussian,beam"]);
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -6,6 +6,7 @@
 use super::shard::{self, Shard};
 use super::values::{self, List, Named};
 use anyhow::Result;
+use kernels::params::ObsModel;
 use kernels::variant::Variant;
 use mailbox::{ParticleLayout, ParticlePlacement};
 use mclsim::placement::{causes, study, why, Study, CAUSES};
@@ -31,6 +32,12 @@ pub struct Args {
     #[arg(long, value_name = "L,...", default_value = "aos", value_parser = values::layouts,
           allow_hyphen_values = true)]
     layout: List<Named<ParticleLayout>>,
+    /// Observation models: a list of gaussian (the beam end-point model of Eq. 1, the paper's)
+    /// and robust (Eq. 1 mixed with a uniform term for wrong-target readings, tabulated per
+    /// sigma: `kernels::robust`); one study per model.
+    #[arg(long, value_name = "MODEL,...", default_value = "gaussian",
+          value_parser = values::obs_models, allow_hyphen_values = true)]
+    obs_model: List<Named<ObsModel>>,
     /// MCL updates to run, 1 to 64 (the figures are averages per update).
     #[arg(long, value_name = "K", default_value_t = 4,
           value_parser = clap::value_parser!(u32).range(1..=64))]
@@ -63,18 +70,20 @@ pub fn main(a: Args) -> Result<i32> {
     for &Named(variant) in a.variant.iter() {
         for &Named(layout) in a.layout.iter() {
             for &b in a.beams.iter() {
-                for &particles in a.particles.iter() {
-                    for &cores in a.cores.iter() {
-                        cases.push(Case {
-                            particles,
-                            cores,
-                            variant,
-                            placement: ParticlePlacement::L1,
-                            layout,
-                            steps: a.steps,
-                            beams: 2 * b,
-                            obs_model: kernels::params::ObsModel::Gaussian,
-                        });
+                for &Named(obs_model) in a.obs_model.iter() {
+                    for &particles in a.particles.iter() {
+                        for &cores in a.cores.iter() {
+                            cases.push(Case {
+                                particles,
+                                cores,
+                                variant,
+                                placement: ParticlePlacement::L1,
+                                layout,
+                                steps: a.steps,
+                                beams: 2 * b,
+                                obs_model,
+                            });
+                        }
                     }
                 }
             }
@@ -124,7 +133,8 @@ fn rows(s: &Study) -> Vec<serde_json::Value> {
     let c = &s.case;
     let winner = s.winner().expect("a study has a candidate");
     let base = json!({"particles": c.particles, "cores": c.cores, "variant": c.variant.name(),
-        "layout": c.layout.name(), "beams_per_sensor": c.beams / 2, "steps": c.steps});
+        "layout": c.layout.name(), "beams_per_sensor": c.beams / 2, "steps": c.steps,
+        "obs_model": c.obs_model.name()});
     let mut out = vec![];
     for k in &s.candidates {
         let mut r = base.clone();
@@ -175,13 +185,17 @@ fn rows(s: &Study) -> Vec<serde_json::Value> {
 fn print_study(s: &Study) {
     let c = &s.case;
     println!(
-        "{} particles, {} cores, {}, {}, {} beams/sensor, {} updates: ns per particle at 400 MHz",
+        "{} particles, {} cores, {}, {}, {} beams/sensor, {} updates{}: ns per particle at 400 MHz",
         c.particles,
         c.cores,
         c.variant.name(),
         c.layout.name(),
         c.beams / 2,
-        c.steps
+        c.steps,
+        match c.obs_model {
+            ObsModel::Gaussian => String::new(),
+            m => format!(", {} observation model", m.name()),
+        }
     );
     let mut head = format!("  {:<30}", "step");
     for k in &s.candidates {

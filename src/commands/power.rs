@@ -7,6 +7,7 @@
 
 use super::values::{self, List, Named};
 use anyhow::Result;
+use kernels::params::ObsModel;
 use kernels::variant::Variant;
 use mailbox::{ParticleLayout, ParticlePlacement};
 use mclsim::paper;
@@ -37,6 +38,12 @@ pub struct Args {
     #[arg(long, value_name = "V,...", default_value = "fp32", value_parser = values::variants,
           allow_hyphen_values = true)]
     variant: List<Named<Variant>>,
+    /// Observation models: a list of gaussian (the beam end-point model of Eq. 1, the paper's)
+    /// and robust (Eq. 1 mixed with a uniform term for wrong-target readings, tabulated per
+    /// sigma: `kernels::robust`); one row per model.
+    #[arg(long, value_name = "MODEL,...", default_value = "gaussian",
+          value_parser = values::obs_models, allow_hyphen_values = true)]
+    obs_model: List<Named<ObsModel>>,
     /// MCL updates to average over, 1 to 64.
     #[arg(long, value_name = "K", default_value_t = 4,
           value_parser = clap::value_parser!(u32).range(1..=64))]
@@ -52,7 +59,11 @@ pub struct Args {
 pub fn main(a: Args) -> Result<i32> {
     let mut cases = vec![];
     for &Named(variant) in a.variant.iter() {
-        for &particles in a.particles.iter() {
+        for (&particles, &Named(obs_model)) in a
+            .particles
+            .iter()
+            .flat_map(|p| a.obs_model.iter().map(move |m| (p, m)))
+        {
             cases.push(Case {
                 particles,
                 cores: 8,
@@ -66,7 +77,7 @@ pub fn main(a: Args) -> Result<i32> {
                 layout: ParticleLayout::Aos,
                 steps: a.steps,
                 beams: 16,
-                obs_model: kernels::params::ObsModel::Gaussian,
+                obs_model,
             });
         }
     }
@@ -97,7 +108,7 @@ pub fn main(a: Args) -> Result<i32> {
             .map(|p| p.mhz)
             .next();
         rows.push(json!({
-            "particles": c.particles, "variant": c.variant.name(),
+            "particles": c.particles, "variant": c.variant.name(), "obs_model": c.obs_model.name(),
             "placement": placement_name(c.placement), "cores": c.cores,
             "cycles_per_update": cycles, "ms_per_update_400mhz": ms_400,
             "mw_at_400mhz": m.mw(400.0), "mj_per_update_400mhz": m.mw(400.0) * ms_400 / 1e3,
@@ -118,9 +129,10 @@ pub fn main(a: Args) -> Result<i32> {
         max_error_mw()
     );
     println!(
-        "{:>9} {:>7} {:>4} {:>11} {:>8} {:>16} {:>10} {:>8} {:>8} {:>14} {:>8}",
+        "{:>9} {:>7} {:>8} {:>4} {:>11} {:>8} {:>16} {:>10} {:>8} {:>8} {:>14} {:>8}",
         "particles",
         "variant",
+        "model",
         "pl",
         "ms@400MHz",
         "mW@400",
@@ -136,9 +148,10 @@ pub fn main(a: Args) -> Result<i32> {
             .as_f64()
             .map_or(String::new(), |p| format!(" (paper {p:.0})"));
         println!(
-            "{:>9} {:>7} {:>4} {:>11.3} {:>8.1} {:>16} {:>10.2} {:>8.1} {:>8.3} {:>14.0} {:>7.1}%",
+            "{:>9} {:>7} {:>8} {:>4} {:>11.3} {:>8.1} {:>16} {:>10.2} {:>8.1} {:>8.3} {:>14.0} {:>7.1}%",
             r["particles"].as_u64().unwrap_or(0),
             r["variant"].as_str().unwrap_or(""),
+            r["obs_model"].as_str().unwrap_or(""),
             r["placement"].as_str().unwrap_or(""),
             r["ms_per_update_400mhz"].as_f64().unwrap_or(0.0),
             r["mw_at_400mhz"].as_f64().unwrap_or(0.0),
