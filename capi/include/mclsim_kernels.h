@@ -57,24 +57,6 @@ typedef struct MclRange {
   uint32_t end;
 } MclRange;
 
-// The recovery's smoothing factors (`kernels::recovery::Recovery`): 0 < alpha_slow <
-// alpha_fast <= 1 (AMCL: 0.001 and 0.1), or both 0 (off: nothing runs).
-typedef struct MclRecovery {
-  // alpha_slow: smoothing of the long-term average.
-  float alpha_slow;
-  // alpha_fast: smoothing of the short-term average.
-  float alpha_fast;
-} MclRecovery;
-
-// The long- and short-term averages of the mean weight, carried from update to update
-// (`kernels::recovery::Averages`; both 0 at the start).
-typedef struct MclAverages {
-  // Long-term average.
-  float w_slow;
-  // Short-term average.
-  float w_fast;
-} MclAverages;
-
 // One fp32 particle (variants fp32, fp32qm) in the array-of-structures layout.
 typedef struct MclRecordF32 {
   // x, metres.
@@ -116,45 +98,15 @@ typedef struct MclRngKey {
   uint32_t step;
 } MclRngKey;
 
-// Size, resolution and placement of a grid (ROS map convention, row-major cells).
-typedef struct MclGridGeometry {
-  // Cells per row.
-  uint32_t width;
-  // Rows.
-  uint32_t height;
-  // Metres per cell side.
-  float resolution;
-  // World x of the outer corner of cell (0, 0), metres.
-  float origin_x;
-  // World y of the outer corner of cell (0, 0), metres.
-  float origin_y;
-} MclGridGeometry;
-
-// A distance map with f32 cells (variant fp32): `n_cells` = width * height + 1 cells, the
-// grid row-major, then the sentinel cell holding `r_max`.
-typedef struct MclMapF32 {
-  // The grid.
-  struct MclGridGeometry geometry;
-  // Truncation distance, metres.
-  float r_max;
-  // The cells.
-  const float *cells;
-  // Number of cells, sentinel included.
-  uint32_t n_cells;
-} MclMapF32;
-
-// A distance map with u8 cells quantized over [0, r_max] (variants fp32qm, fp16qm); fields as
-// [`MclMapF32`].
-typedef struct MclMapU8 {
-  // The grid.
-  struct MclGridGeometry geometry;
-  // Truncation distance, metres.
-  float r_max;
-  // The cells.
-  const uint8_t *cells;
-  // Number of cells, sentinel included.
-  uint32_t n_cells;
-} MclMapU8;
+// A planar pose: metres, radians.
+typedef struct MclPose {
+  // x, metres.
+  float x;
+  // y, metres.
+  float y;
+  // Yaw, radians.
+  float yaw;
+} MclPose;
 
 // One fp16 particle (variant fp16qm): IEEE binary16 bit patterns.
 typedef struct MclRecordF16 {
@@ -187,87 +139,32 @@ typedef struct MclParticlesF16 {
   uint16_t *w;
 } MclParticlesF16;
 
-// The robust observation model's mixture weights (`kernels::robust::RobustParams`; the
-// defaults, [`mcl_robust_params_default`]: z_hit 0.2, z_rand 0.8, range 4 m).
-typedef struct MclRobustParams {
-  // Weight of the Gaussian hit term (AMCL's `laser_z_hit`), positive.
-  float z_hit;
-  // Weight of the uniform term (AMCL's `laser_z_rand`), positive.
-  float z_rand;
-  // The range the uniform term spreads over, z_max, metres.
-  float range;
-} MclRobustParams;
+// Size, resolution and placement of a grid (ROS map convention, row-major cells).
+typedef struct MclGridGeometry {
+  // Cells per row.
+  uint32_t width;
+  // Rows.
+  uint32_t height;
+  // Metres per cell side.
+  float resolution;
+  // World x of the outer corner of cell (0, 0), metres.
+  float origin_x;
+  // World y of the outer corner of cell (0, 0), metres.
+  float origin_y;
+} MclGridGeometry;
 
-// What the robust model's table of one sigma and one map kind is computed from
-// (`kernels::robust::TableSpec`): written by [`mcl_robust_table_spec_fp32`] or
-// [`mcl_robust_table_spec_u8`], read by the fills and copied into an [`MclRobustTableModel`];
-// the caller does not change it.
-typedef struct MclRobustTableSpec {
-  // sigma of this update, metres.
-  float sigma;
-  // r: the uniform term relative to the Gaussian's peak.
-  float ratio;
-  // The map's truncation, metres.
+// A distance map with f32 cells (variant fp32): `n_cells` = width * height + 1 cells, the
+// grid row-major, then the sentinel cell holding `r_max`.
+typedef struct MclMapF32 {
+  // The grid.
+  struct MclGridGeometry geometry;
+  // Truncation distance, metres.
   float r_max;
-  // Index base of the map's cell type (0 for u8 cells).
-  uint32_t lo;
-  // 1 / (2 sigma^2).
-  float inv_two_sigma2;
-  // ln(1 + r): the term of a perfect beam.
-  float peak;
-  // Table units per nat.
-  float unit;
-  // Nats per table unit (1 / unit).
-  float nats_per_unit;
-} MclRobustTableSpec;
-
-// A built table and its scales (`kernels::robust::TableModel`): what the cost map of one
-// update is filled from. `table` points to `table_len` entries, at least
-// [`MCL_ROBUST_TABLE_LEN_F32`] for an f32 map and [`MCL_ROBUST_TABLE_LEN_U8`] for a u8 map, all
-// filled from one spec; `lo` and `nats_per_unit` are that spec's.
-typedef struct MclRobustTableModel {
-  // The entries.
-  const uint8_t *table;
-  // Number of entries `table` holds.
-  uint32_t table_len;
-  // Index base ([`MclRobustTableSpec::lo`]).
-  uint32_t lo;
-  // Nats per table unit ([`MclRobustTableSpec::nats_per_unit`]).
-  float nats_per_unit;
-} MclRobustTableModel;
-
-// A beam end point in the drone frame in grid cells (metres / resolution), what the
-// observation consumes ([`mcl_to_grid_beams`]).
-typedef struct MclGridBeam {
-  // Forward, cells.
-  float x;
-  // Leftward, cells.
-  float y;
-} MclGridBeam;
-
-// A built cost map: the robust model of one update (`kernels::robust::CostMap`, on the
-// geometry of the map it was filled from). `cells` points to `cells_len` costs, the map's
-// width * height + 1 (the last: the cost outside the map), all filled from one table by
-// [`mcl_robust_cost_map_fill_fp32`] or [`mcl_robust_cost_map_fill_u8`]; `nats_per_unit` is
-// the table's spec's.
-typedef struct MclRobustCostMap {
-  // The costs, row-major, then the cost outside the map.
-  const uint8_t *cells;
-  // Number of costs `cells` holds (width * height + 1 of the map).
-  uint32_t cells_len;
-  // Nats per cost unit ([`MclRobustTableSpec::nats_per_unit`]).
-  float nats_per_unit;
-} MclRobustCostMap;
-
-// A planar pose: metres, radians.
-typedef struct MclPose {
-  // x, metres.
-  float x;
-  // y, metres.
-  float y;
-  // Yaw, radians.
-  float yaw;
-} MclPose;
+  // The cells.
+  const float *cells;
+  // Number of cells, sentinel included.
+  uint32_t n_cells;
+} MclMapF32;
 
 // The observation model's constants for one map ([`mcl_observation_model_fp32`] & co).
 typedef struct MclObservationModel {
@@ -277,6 +174,19 @@ typedef struct MclObservationModel {
   float scale;
 } MclObservationModel;
 
+// A distance map with u8 cells quantized over [0, r_max] (variants fp32qm, fp16qm); fields as
+// [`MclMapF32`].
+typedef struct MclMapU8 {
+  // The grid.
+  struct MclGridGeometry geometry;
+  // Truncation distance, metres.
+  float r_max;
+  // The cells.
+  const uint8_t *cells;
+  // Number of cells, sentinel included.
+  uint32_t n_cells;
+} MclMapU8;
+
 // A beam end point in the drone frame, metres.
 typedef struct MclBeam {
   // Forward, metres.
@@ -284,6 +194,15 @@ typedef struct MclBeam {
   // Leftward, metres.
   float y;
 } MclBeam;
+
+// A beam end point in the drone frame in grid cells (metres / resolution), what the
+// observation consumes ([`mcl_to_grid_beams`]).
+typedef struct MclGridBeam {
+  // Forward, cells.
+  float x;
+  // Leftward, cells.
+  float y;
+} MclGridBeam;
 
 // The odometry increment since the last update, in the frame of the earlier pose.
 typedef struct MclOdomIncrement {
@@ -334,6 +253,87 @@ typedef struct MclPoseSums {
   float wcos;
 } MclPoseSums;
 
+// The robust observation model's mixture weights (`kernels::robust::RobustParams`; the
+// defaults, [`mcl_robust_params_default`]: z_hit 0.2, z_rand 0.8, range 4 m).
+typedef struct MclRobustParams {
+  // Weight of the Gaussian hit term (AMCL's `laser_z_hit`), positive.
+  float z_hit;
+  // Weight of the uniform term (AMCL's `laser_z_rand`), positive.
+  float z_rand;
+  // The range the uniform term spreads over, z_max, metres.
+  float range;
+} MclRobustParams;
+
+// What the robust model's table of one sigma and one map kind is computed from
+// (`kernels::robust::TableSpec`): written by [`mcl_robust_table_spec_fp32`] or
+// [`mcl_robust_table_spec_u8`], read by the fills and copied into an [`MclRobustTableModel`];
+// the caller does not change it.
+typedef struct MclRobustTableSpec {
+  // sigma of this update, metres.
+  float sigma;
+  // r: the uniform term relative to the Gaussian's peak.
+  float ratio;
+  // The map's truncation, metres.
+  float r_max;
+  // Index base of the map's cell type (0 for u8 cells).
+  uint32_t lo;
+  // 1 / (2 sigma^2).
+  float inv_two_sigma2;
+  // ln(1 + r): the term of a perfect beam.
+  float peak;
+  // Table units per nat.
+  float unit;
+  // Nats per table unit (1 / unit).
+  float nats_per_unit;
+} MclRobustTableSpec;
+
+// A built table and its scales (`kernels::robust::TableModel`): what the cost map of one
+// update is filled from. `table` points to `table_len` entries, at least
+// [`MCL_ROBUST_TABLE_LEN_F32`] for an f32 map and [`MCL_ROBUST_TABLE_LEN_U8`] for a u8 map, all
+// filled from one spec; `lo` and `nats_per_unit` are that spec's.
+typedef struct MclRobustTableModel {
+  // The entries.
+  const uint8_t *table;
+  // Number of entries `table` holds.
+  uint32_t table_len;
+  // Index base ([`MclRobustTableSpec::lo`]).
+  uint32_t lo;
+  // Nats per table unit ([`MclRobustTableSpec::nats_per_unit`]).
+  float nats_per_unit;
+} MclRobustTableModel;
+
+// A built cost map: the robust model of one update (`kernels::robust::CostMap`, on the
+// geometry of the map it was filled from). `cells` points to `cells_len` costs, the map's
+// width * height + 1 (the last: the cost outside the map), all filled from one table by
+// [`mcl_robust_cost_map_fill_fp32`] or [`mcl_robust_cost_map_fill_u8`]; `nats_per_unit` is
+// the table's spec's.
+typedef struct MclRobustCostMap {
+  // The costs, row-major, then the cost outside the map.
+  const uint8_t *cells;
+  // Number of costs `cells` holds (width * height + 1 of the map).
+  uint32_t cells_len;
+  // Nats per cost unit ([`MclRobustTableSpec::nats_per_unit`]).
+  float nats_per_unit;
+} MclRobustCostMap;
+
+// The recovery's smoothing factors (`kernels::recovery::Recovery`): 0 < alpha_slow <
+// alpha_fast <= 1 (AMCL: 0.001 and 0.1), or both 0 (off: nothing runs).
+typedef struct MclRecovery {
+  // alpha_slow: smoothing of the long-term average.
+  float alpha_slow;
+  // alpha_fast: smoothing of the short-term average.
+  float alpha_fast;
+} MclRecovery;
+
+// The long- and short-term averages of the mean weight, carried from update to update
+// (`kernels::recovery::Averages`; both 0 at the start).
+typedef struct MclAverages {
+  // Long-term average.
+  float w_slow;
+  // Short-term average.
+  float w_fast;
+} MclAverages;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -350,194 +350,6 @@ struct MclRange mcl_core_blocks(uint32_t n_blocks, uint32_t core, uint32_t cores
 // An even share of `len` items (resampled slots) for core `core` of `cores` (empty if
 // core >= cores).
 struct MclRange mcl_core_share(uint32_t len, uint32_t core, uint32_t cores);
-
-// Update the averages `averages` with the mean weight `w_avg` of this update (`plan.total /
-// plan.n`, as `kernels::driver` computes it) under the factors `recovery`, and write
-// p_inject, the probability with which [`mcl_recovery_inject_fp32`] & co replace each slot,
-// to `p_inject` (0 with recovery off or a `w_avg` that is not finite; after an update that
-// injects, the averages are reset to 0, as AMCL does). One core per update. Callers that
-// anneal sigma_obs pass factors of 0 for the annealed updates (`kernels::recovery` explains
-// why). [`MCL_ERR_PARAM`] (nothing written) unless 0 < alpha_slow < alpha_fast <= 1 or both
-// are 0.
-//
-// # Safety
-// `recovery` is valid; `averages` and `p_inject` are writable and nobody else accesses them
-// during the call.
-int32_t mcl_recovery_update(const struct MclRecovery *recovery,
-                            struct MclAverages *averages,
-                            float w_avg,
-                            float *p_inject);
-
-// Recovery injection, fp32: each destination slot j in [slot_begin, slot_end) of `back` (the
-// resampled set, after the draw) becomes, with probability `p_inject`
-// ([`mcl_recovery_update`]), a pose drawn uniformly over the free space of `map`, weight 1
-// (random draws keyed by j and `key`, so any split of the slots among cores gives the same
-// bits; the driver's split is `mcl_core_share(n, k, cores)`). Nothing changes for
-// `p_inject` <= 0.
-//
-// # Safety
-// As [`mcl_motion_fp32`], for those slots of `back`; the map's cells are not written during
-// the call.
-int32_t mcl_recovery_inject_fp32(const struct MclParticlesF32 *back,
-                                 uint32_t slot_begin,
-                                 uint32_t slot_end,
-                                 float p_inject,
-                                 struct MclRngKey key,
-                                 const struct MclMapF32 *map);
-
-// Recovery injection, fp32qm (u8 map); as [`mcl_recovery_inject_fp32`].
-//
-// # Safety
-// As [`mcl_recovery_inject_fp32`].
-int32_t mcl_recovery_inject_fp32qm(const struct MclParticlesF32 *back,
-                                   uint32_t slot_begin,
-                                   uint32_t slot_end,
-                                   float p_inject,
-                                   struct MclRngKey key,
-                                   const struct MclMapU8 *map);
-
-// Recovery injection, fp16qm (f16 particles, u8 map); as [`mcl_recovery_inject_fp32`].
-//
-// # Safety
-// As [`mcl_recovery_inject_fp32`].
-int32_t mcl_recovery_inject_fp16qm(const struct MclParticlesF16 *back,
-                                   uint32_t slot_begin,
-                                   uint32_t slot_end,
-                                   float p_inject,
-                                   struct MclRngKey key,
-                                   const struct MclMapU8 *map);
-
-// The default mixture (`kernels::robust::RobustParams::default`): z_hit 0.2, z_rand 0.8,
-// range 4 m.
-struct MclRobustParams mcl_robust_params_default(void);
-
-// The uniform term's density relative to the hit weight, z_rand / (z_hit range), per metre
-// (`kernels::robust::RobustParams::rand_density`): what the table specs take.
-float mcl_robust_rand_density(struct MclRobustParams params);
-
-// The spec of the robust model's table for `sigma` (metres) and the uniform density
-// `rand_density` ([`mcl_robust_rand_density`]) on an f32 map (variant fp32), into `out`.
-// [`MCL_ERR_PARAM`] if sigma or the density is not positive and finite. One core, once per
-// sigma (every value is a pure function of the arguments).
-//
-// # Safety
-// `map` is valid (its cells too), `out` writable.
-int32_t mcl_robust_table_spec_fp32(float sigma,
-                                   float rand_density,
-                                   const struct MclMapF32 *map,
-                                   struct MclRobustTableSpec *out);
-
-// The spec of the robust model's table on a u8 map (variants fp32qm, fp16qm); as
-// [`mcl_robust_table_spec_fp32`].
-//
-// # Safety
-// As [`mcl_robust_table_spec_fp32`].
-int32_t mcl_robust_table_spec_u8(float sigma,
-                                 float rand_density,
-                                 const struct MclMapU8 *map,
-                                 struct MclRobustTableSpec *out);
-
-// Fill the entries [begin, end) of the f32 map's table (variant fp32) from `spec` (built by
-// [`mcl_robust_table_spec_fp32`]) into `table[begin..end]`; `table` has `table_len`, at least
-// [`MCL_ROBUST_TABLE_LEN_F32`], entries and only this call's are written, so cores may fill
-// their ranges at the same time (`mcl_core_share(MCL_ROBUST_TABLE_LEN_F32, k, cores)`): any
-// split gives the same table. [`MCL_ERR_LENGTH`] for a range beyond the table or a short
-// table, [`MCL_ERR_PARAM`] for a spec of a u8 map.
-//
-// # Safety
-// `spec` is valid, `table` holds `table_len` bytes; no other call accesses those entries
-// during the call.
-int32_t mcl_robust_table_fill_fp32(const struct MclRobustTableSpec *spec,
-                                   uint32_t begin,
-                                   uint32_t end,
-                                   uint8_t *table,
-                                   uint32_t table_len);
-
-// Fill the entries [begin, end) of the u8 map's table (variants fp32qm, fp16qm; `table_len`
-// at least [`MCL_ROBUST_TABLE_LEN_U8`], the spec from [`mcl_robust_table_spec_u8`]); as
-// [`mcl_robust_table_fill_fp32`].
-//
-// # Safety
-// As [`mcl_robust_table_fill_fp32`].
-int32_t mcl_robust_table_fill_u8(const struct MclRobustTableSpec *spec,
-                                 uint32_t begin,
-                                 uint32_t end,
-                                 uint8_t *table,
-                                 uint32_t table_len);
-
-// Fill the cells [begin, end) of the cost map of the f32 map `map` (variant fp32) from the
-// table `model` (filled entirely from a spec of this map, [`mcl_robust_table_fill_fp32`]) into
-// `costs[begin..end]`: cell k is the table's entry for the map's cell k, the last one (the
-// map's r_max sentinel) the cost of a beam that leaves the map. `costs` has `costs_len` bytes,
-// the map's `n_cells` (width * height + 1), and only this call's are written, so cores may fill
-// their ranges at the same time (`mcl_core_share(n_cells, k, cores)`): any split gives the same
-// cost map. [`MCL_ERR_LENGTH`] for a range beyond the cost map, a `costs_len` other than the
-// map's or a short table, [`MCL_ERR_PARAM`] for a table of another map kind.
-//
-// # Safety
-// `model` and `map` are valid (their table and cells too), `costs` holds `costs_len` bytes;
-// no other call accesses those cells during the call.
-int32_t mcl_robust_cost_map_fill_fp32(const struct MclRobustTableModel *model,
-                                      const struct MclMapF32 *map,
-                                      uint32_t begin,
-                                      uint32_t end,
-                                      uint8_t *costs,
-                                      uint32_t costs_len);
-
-// Fill the cells [begin, end) of the cost map of the u8 map `map` (variants fp32qm, fp16qm;
-// the table from [`mcl_robust_table_fill_u8`]); as [`mcl_robust_cost_map_fill_fp32`].
-//
-// # Safety
-// As [`mcl_robust_cost_map_fill_fp32`].
-int32_t mcl_robust_cost_map_fill_u8(const struct MclRobustTableModel *model,
-                                    const struct MclMapU8 *map,
-                                    uint32_t begin,
-                                    uint32_t end,
-                                    uint8_t *costs,
-                                    uint32_t costs_len);
-
-// Observation with the robust model, fp32: multiply the weights of particles [begin, end) by
-// their likelihood under the cost map `costs` (filled entirely from this map,
-// [`mcl_robust_cost_map_fill_fp32`]) given the `n_beams` beams (grid units) on `map` (the
-// cost map's geometry). [`MCL_ERR_LENGTH`] for a cost map whose `cells_len` is not the map's
-// `n_cells`.
-//
-// # Safety
-// As [`mcl_observation_fp32`]; the cost map holds `cells_len` bytes nobody writes during the
-// call.
-int32_t mcl_observation_robust_fp32(const struct MclParticlesF32 *set,
-                                    uint32_t begin,
-                                    uint32_t end,
-                                    const struct MclMapF32 *map,
-                                    const struct MclGridBeam *beams,
-                                    uint32_t n_beams,
-                                    const struct MclRobustCostMap *costs);
-
-// Observation with the robust model, fp32qm (u8 map and its cost map); as
-// [`mcl_observation_robust_fp32`].
-//
-// # Safety
-// As [`mcl_observation_robust_fp32`].
-int32_t mcl_observation_robust_fp32qm(const struct MclParticlesF32 *set,
-                                      uint32_t begin,
-                                      uint32_t end,
-                                      const struct MclMapU8 *map,
-                                      const struct MclGridBeam *beams,
-                                      uint32_t n_beams,
-                                      const struct MclRobustCostMap *costs);
-
-// Observation with the robust model, fp16qm (f16 particles, u8 map and its cost map); as
-// [`mcl_observation_robust_fp32`].
-//
-// # Safety
-// As [`mcl_observation_robust_fp32`].
-int32_t mcl_observation_robust_fp16qm(const struct MclParticlesF16 *set,
-                                      uint32_t begin,
-                                      uint32_t end,
-                                      const struct MclMapU8 *map,
-                                      const struct MclGridBeam *beams,
-                                      uint32_t n_beams,
-                                      const struct MclRobustCostMap *costs);
 
 // Initial set, fp32: particles [begin, end) drawn from a Gaussian around `mean`, weight 1.
 //

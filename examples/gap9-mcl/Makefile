@@ -66,7 +66,7 @@ capi:
 
 $(CAPI_LIB): capi
 
-$(ELF): $(APP_SRCS) scenario.h $(ROOT)/capi/include/mclsim_kernels.h $(CAPI_LIB)
+$(ELF): $(APP_SRCS) scenario.h $(ROOT)/capi/include/mclsim_kernels.h $(ROOT)/capi/include/mclsim_robust.h $(CAPI_LIB)
 	mkdir -p $(BUILDDIR)
 	$(ROOT)/sdk/bin/mclsim-cc --isa $(ISA) $(APP_CFLAGS) $(APP_SRCS) $(CAPI_LIB) -o $@
 

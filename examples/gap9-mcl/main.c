@@ -1,5 +1,6 @@
 /* gap9-mcl: Monte Carlo Localization on the GAP9 cluster through the C ABI of mclsim's
- * kernels (capi/include/mclsim_kernels.h, libmclsim_kernels_capi.a), in the GAP SDK's style.
+ * kernels (capi/include/mclsim_kernels.h and mclsim_robust.h, libmclsim_kernels_capi.a), in the
+ * GAP SDK's style.
  *
  * main() opens the cluster and sends it one task; the task forks one team of all the workers
  * per update, and every worker k of n runs the four steps on its share, with a team barrier
@@ -34,6 +35,7 @@
 
 #include "pmsis.h"
 #include "mclsim_kernels.h"
+#include "mclsim_robust.h"
 #include "scenario.h"
 
 /* The variant's types and functions. */
