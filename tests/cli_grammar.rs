@@ -303,3 +303,19 @@ fn import_recording_has_json() {
     assert!(v["frames"].as_u64().unwrap() > 10, "{v}");
     assert!(v["seconds"].as_f64().unwrap() > 1.0, "{v}");
 }
+
+#[test]
+fn obs_model_lists_share_profile_s_parser_and_rule() {
+    // Every subcommand with --obs-model MODEL,... refuses the same values with the same rule.
+    for cmd in ["profile", "placement", "power", "memory"] {
+        fails(
+            &[cmd, "--obs-model", "gaussian,beam"],
+            &["'--obs-model", "\"beam\" is not an observation model"],
+        );
+        fails(
+            &[cmd, "--obs-model", "robust,robust"],
+            &["robust is listed twice"],
+        );
+        fails(&[cmd, "--obs-model", ""], &["'--obs-model"]);
+    }
+}
