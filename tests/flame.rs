@@ -7,11 +7,8 @@
 
 mod common;
 use common::{assemble_file, mclsim, text};
-use kernels::variant::Variant;
-use mailbox::{MapPlacement, ParticleLayout, ParticlePlacement};
 use mclsim::flame::{folded::Cores, Flame, STALLS};
-use mclsim::mcl::{run_emulated_observed, RunConfig, RunOptions};
-use mclsim::profile::{inputs, Case};
+use mclsim::mcl::{run_emulated_observed, RunOptions};
 use std::collections::BTreeMap;
 
 fn tmp(name: &str) -> std::path::PathBuf {
@@ -142,21 +139,7 @@ fn merged_stacks_drop_the_core_roots_and_timing_sums_hold() {
 
 #[test]
 fn firmware_folded_counts_sum_to_each_cores_cycles_and_counters() {
-    let case = Case {
-        particles: 256,
-        cores: 8,
-        variant: Variant::Fp32,
-        placement: ParticlePlacement::L2Streamed,
-        layout: ParticleLayout::Aos,
-        steps: 2,
-        beams: 16,
-        obs_model: kernels::params::ObsModel::Gaussian,
-    };
-    let inp = inputs(&case).unwrap();
-    let cfg = RunConfig {
-        map_at: MapPlacement::L2,
-        ..mclsim::profile::config(&case)
-    };
+    let (inp, cfg) = common::streamed_firmware_case();
     let mut flame = Flame::new(mclsim::firmware::elf(cfg.isa)).unwrap();
     let seen = run_emulated_observed(&cfg, &inp, &RunOptions::default(), Some(&mut flame)).unwrap();
     let profile = flame.profile();

@@ -10,10 +10,7 @@ use emulator::devices::dma::DmaRecord;
 use emulator::devices::event_unit::EuRecord;
 use emulator::observe::{Fanout, Observer};
 use emulator::Outcome;
-use kernels::variant::Variant;
-use mailbox::{MapPlacement, ParticleLayout, ParticlePlacement};
-use mclsim::mcl::{run_emulated_observed, RunConfig, RunOptions};
-use mclsim::profile::{inputs, Case};
+use mclsim::mcl::{run_emulated_observed, RunOptions};
 use mclsim::timeline::{Options, Timeline, Window, CAUSES};
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -39,21 +36,7 @@ const CLOCK: f64 = cost_models::CLOCK_HZ;
 /// The firmware on 8 workers and the controller, particles streamed by DMA, 2 updates: its
 /// outcome, the timeline JSON (window `w`, samples of `sample` cycles) and the device records.
 fn firmware(w: Window, sample: u64) -> (Outcome, Value, Log) {
-    let case = Case {
-        particles: 256,
-        cores: 8,
-        variant: Variant::Fp32,
-        placement: ParticlePlacement::L2Streamed,
-        layout: ParticleLayout::Aos,
-        steps: 2,
-        beams: 16,
-        obs_model: kernels::params::ObsModel::Gaussian,
-    };
-    let inp = inputs(&case).unwrap();
-    let cfg = RunConfig {
-        map_at: MapPlacement::L2,
-        ..mclsim::profile::config(&case)
-    };
+    let (inp, cfg) = common::streamed_firmware_case();
     let mut t = Timeline::new(Options {
         clock_hz: CLOCK,
         sample,

@@ -59,26 +59,24 @@ pub struct Args {
 pub fn main(a: Args) -> Result<i32> {
     let mut cases = vec![];
     for &Named(variant) in a.variant.iter() {
-        for (&particles, &Named(obs_model)) in a
-            .particles
-            .iter()
-            .flat_map(|p| a.obs_model.iter().map(move |m| (p, m)))
-        {
-            cases.push(Case {
-                particles,
-                cores: 8,
-                variant,
-                // As the paper: particles in L1 up to 1,024, in L2 above.
-                placement: if particles <= 1024 {
-                    ParticlePlacement::L1
-                } else {
-                    ParticlePlacement::L2
-                },
-                layout: ParticleLayout::Aos,
-                steps: a.steps,
-                beams: 16,
-                obs_model,
-            });
+        for &particles in a.particles.iter() {
+            for &Named(obs_model) in a.obs_model.iter() {
+                cases.push(Case {
+                    particles,
+                    cores: 8,
+                    variant,
+                    // As the paper: particles in L1 up to 1,024, in L2 above.
+                    placement: if particles <= 1024 {
+                        ParticlePlacement::L1
+                    } else {
+                        ParticlePlacement::L2
+                    },
+                    layout: ParticleLayout::Aos,
+                    steps: a.steps,
+                    beams: 16,
+                    obs_model,
+                });
+            }
         }
     }
     let cap = mclsim::mcl::capacity().map_err(|e| anyhow::anyhow!("{e}"))?;

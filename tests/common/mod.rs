@@ -107,3 +107,24 @@ pub fn text(o: &Output) -> String {
         String::from_utf8_lossy(&o.stderr)
     )
 }
+
+/// The firmware case the observer tests share: 256 fp32 particles streamed by DMA from L2 on 8
+/// workers (AoS), 2 updates of 16 beams, the map in L2: every device works (DMA, event unit,
+/// L2 waits). Its inputs and run configuration.
+pub fn streamed_firmware_case() -> (mclsim::mcl::Inputs, mclsim::mcl::RunConfig) {
+    let case = mclsim::profile::Case {
+        particles: 256,
+        cores: 8,
+        variant: kernels::variant::Variant::Fp32,
+        placement: mailbox::ParticlePlacement::L2Streamed,
+        layout: mailbox::ParticleLayout::Aos,
+        steps: 2,
+        beams: 16,
+        obs_model: kernels::params::ObsModel::Gaussian,
+    };
+    let cfg = mclsim::mcl::RunConfig {
+        map_at: mailbox::MapPlacement::L2,
+        ..mclsim::profile::config(&case)
+    };
+    (mclsim::profile::inputs(&case).unwrap(), cfg)
+}
